@@ -1,0 +1,46 @@
+// The sphwall command: parses the command line and hands over to the commands.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <exception>
+
+#include "app/run_command.hpp"
+#include "version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace sphwall;
+  CLI::App app{"sphwall: SPH simulation of slope soil loading a rigid retaining wall"};
+  app.set_version_flag("--version", fmt::format("sphwall {} ({})", kVersion, kGitSha));
+  app.require_subcommand(1);
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "simulate a scene into an output folder");
+  run_cmd->add_option("scene", run.scene, "scene file (TOML)")->required();
+  run_cmd->add_option("-o,--output", run.output, "output folder")->required();
+  run_cmd->add_option("--set", run.overrides, "override a scene value: --set key=value");
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  run_cmd->add_flag("--overwrite", run.overwrite, "replace a run already in the output folder");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress line");
+
+  std::filesystem::path check_scene;
+  std::vector<std::string> check_overrides;
+  auto* check_cmd = app.add_subcommand("check", "validate a scene and print it resolved");
+  check_cmd->add_option("scene", check_scene, "scene file (TOML)")->required();
+  check_cmd->add_option("--set", check_overrides, "override a scene value: --set key=value");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  try {
+    if (*run_cmd) return run_command(run);
+    if (*check_cmd) return check_command(check_scene, check_overrides);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "internal error: {}\n", e.what());
+    return kInternalError;
+  }
+  return kInternalError;
+}

@@ -1,0 +1,31 @@
+// summary.json of a run (design.md's output contract): status, version, particles, steps,
+// timings, particle-steps per second, active effects with their time, validation figures.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/particles.hpp"
+#include "integrators/time_loop.hpp"
+#include "scene/particle_builder.hpp"
+#include "scene/scene.hpp"
+
+namespace sphwall {
+
+class RunSummary {
+ public:
+  RunSummary(const Scene& scene, const ParticleSet& particles, const Bodies& bodies);
+  void set_failure(const std::string& message);
+  void set_timing(const TimeLoop& loop, double loop_seconds, double wall_seconds, int threads);
+  void set_frames(std::size_t frames);
+  void add_validation(const TimeLoop& loop);
+  const nlohmann::json& json() const { return json_; }
+
+ private:
+  const Scene& scene_;
+  const ParticleSet& particles_;
+  nlohmann::json json_;
+};
+
+}  // namespace sphwall

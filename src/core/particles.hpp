@@ -1,0 +1,55 @@
+// Particle storage: one array per field (struct of arrays). Soil particles occupy indices
+// [0, soil_count()), dummy boundary particles follow them.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "materials/material.hpp"
+
+namespace sphwall {
+
+enum class ParticleKind : int { Soil = 0, Boundary = 1 };
+
+struct ParticleSet {
+  // Shared by every particle.
+  std::vector<Vec2> position;
+  std::vector<Vec2> velocity;
+  std::vector<Vec2> initial_position;
+  std::vector<double> mass;
+  std::vector<double> density;
+  std::vector<int> body_id;  // index into the scene's bodies (regions, boundaries)
+
+  // Soil only (sized soil_count()).
+  std::vector<Vec2> acceleration;
+  std::vector<double> density_rate;
+  std::vector<Stress> stress;
+  std::vector<Mat2> strain_rate;  // symmetric, physics.md §3
+  std::vector<double> spin;       // ω̇_xy, the single independent spin component in 2D
+  std::vector<int> material_id;
+  std::vector<double> sound_speed;
+  std::vector<MaterialState> material_state;
+
+  // Dummy boundary particles only (sized boundary_count()), physics.md §5.
+  std::vector<Vec2> boundary_normal;  // unit normal of the nearest surface, pointing into the soil
+  std::vector<double> boundary_depth; // d_B: distance to the boundary surface
+  std::vector<Vec2> boundary_velocity;
+  std::vector<SlipCondition> boundary_slip;
+
+  std::size_t soil_count() const { return soil_count_; }
+  std::size_t boundary_count() const { return position.size() - soil_count_; }
+  std::size_t size() const { return position.size(); }
+  bool is_soil(std::size_t i) const { return i < soil_count_; }
+
+  // Appends a soil particle; all soil particles must be added before any boundary particle.
+  void add_soil(const Vec2& x, double mass, double density, int body, int material, double c);
+  void add_boundary(const Vec2& x, double mass, double density, int body, const Vec2& normal,
+                    double depth, SlipCondition slip);
+
+ private:
+  std::size_t soil_count_ = 0;
+};
+
+}  // namespace sphwall

@@ -1,0 +1,73 @@
+// The time loop: kick–drift–kick leapfrog (Bui et al. 2008 integrate with leapfrog) that owns
+// the order of the phases of a step:
+//   1. Δt from the current state            5. Rates phase: dρ/dt, ε̇, ω̇
+//   2. kick  v += ½Δt a                       6. ρ += Δt dρ/dt, σ ← material update
+//   3. drift x += Δt v                        7. Forces phase: a
+//   4. neighbour search, Prepare phase        8. kick  v += ½Δt a
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/kernel.hpp"
+#include "core/neighbour_grid.hpp"
+#include "core/particles.hpp"
+#include "integrators/step_size.hpp"
+#include "materials/material.hpp"
+#include "physics/effect_registry.hpp"
+
+namespace sphwall {
+
+struct PhaseTimer {
+  std::string name;
+  std::string reason;
+  double seconds = 0.0;
+  std::size_t calls = 0;
+};
+
+class TimeLoop {
+ public:
+  TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
+           std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel, const Box& grid_box,
+           double cfl);
+
+  // Neighbours and accelerations of the initial state.
+  void initialise();
+  // One step, at most `max_dt` long. Throws NumericalFailure.
+  void step(double max_dt);
+
+  double time() const { return time_; }
+  std::size_t steps() const { return steps_; }
+  double last_dt() const { return last_dt_; }
+  const ParticleScan& last_scan() const { return scan_; }
+  const Kernel& kernel() const { return *kernel_; }
+  // Effect timers plus the solver's own phases (neighbour search, stress update, integration).
+  const std::vector<PhaseTimer>& timers() const { return timers_; }
+
+ private:
+  void run_phase(Phase phase, StepContext& ctx);
+  void neighbour_search();
+  void update_stress_and_density(double dt);
+  void compute_forces(StepContext& ctx);
+  StepContext context(double dt);
+
+  ParticleSet& particles_;
+  std::vector<std::unique_ptr<Material>> materials_;
+  std::vector<ActiveEffect> effects_;
+  std::unique_ptr<Kernel> kernel_;
+  CellGrid grid_;
+  NeighbourLists neighbours_;
+  std::vector<Vec2> boundary_pair_velocity_;
+  double cfl_;
+
+  double time_ = 0.0;
+  double last_dt_ = 0.0;
+  std::size_t steps_ = 0;
+  ParticleScan scan_;
+  std::vector<PhaseTimer> timers_;  // effects first, in effects_ order, then the solver's own
+  std::size_t neighbour_timer_, stress_timer_, integration_timer_;
+};
+
+}  // namespace sphwall

@@ -1,0 +1,18 @@
+// scene.resolved.toml: every parameter as used, defaults filled in, each with its unit and
+// meaning as a comment, so the file documents the run and can be run again as it is.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "scene/parameters.hpp"
+
+namespace sphwall {
+
+std::string format_resolved_scene(const toml::table& resolved, const ParameterTable& params);
+void write_resolved_scene(const std::filesystem::path& path, const toml::table& resolved,
+                          const ParameterTable& params);
+
+}  // namespace sphwall

@@ -1,0 +1,28 @@
+// VTK XML unstructured grid (binary, zlib-compressed) of all particles as vertex cells, and
+// the ParaView collection (.pvd) that lists the frames with their times.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/particles.hpp"
+
+namespace sphwall {
+
+void write_vtu(const std::filesystem::path& path, const ParticleSet& particles, double time);
+
+class PvdCollection {
+ public:
+  explicit PvdCollection(std::filesystem::path path) : path_(std::move(path)) {}
+  // Adds a frame (file relative to the .pvd's folder) and rewrites the collection.
+  void add(double time, const std::string& relative_file);
+  const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
+
+ private:
+  std::filesystem::path path_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+}  // namespace sphwall

@@ -1,0 +1,129 @@
+#include "materials/drucker_prager.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "materials/linear_elastic.hpp"
+
+namespace sphwall {
+
+namespace {
+
+// Relative tolerance for "the stress is on the yield surface" (f = 0 in physics.md §4). After
+// the return mapping f vanishes only up to round-off, a few ulp of the magnitudes of the terms
+// that make up f (√J2, α_φ I1, k_c); the tolerance is measured against their sum. 1e-8 is far
+// above that round-off and far below any physically meaningful distance from the surface:
+// treating a state that close to the surface as yielding changes the stress at that same
+// relative level, well under the truncation error of the explicit step.
+constexpr double kOnSurfaceRelativeTolerance = 1e-8;
+
+// Deviatoric stress s = σ − ⅓ I1 I, in-plane block and out-of-plane entry.
+struct Deviator {
+  Mat2 plane;
+  double zz;
+};
+
+Deviator deviator(const Stress& stress) {
+  const double mean = stress.trace() / 3.0;
+  return {stress.plane - mean * Mat2::Identity(), stress.zz - mean};
+}
+
+// √J2 with J2 = ½ s:s; squaredNorm counts s_xy and s_yx, i.e. the shear twice.
+double sqrt_j2(const Deviator& s) { return std::sqrt(0.5 * (s.plane.squaredNorm() + s.zz * s.zz)); }
+
+// √(9 + 12 tan²φ), the plane-strain denominator of α_φ and k_c (physics.md §4).
+double plane_strain_denominator(double friction_angle) {
+  const double tan_phi = std::tan(friction_angle);
+  return std::sqrt(9.0 + 12.0 * tan_phi * tan_phi);
+}
+
+}  // namespace
+
+double drucker_prager_yield(const Stress& stress, double alpha_phi, double k_c) {
+  return sqrt_j2(deviator(stress)) + alpha_phi * stress.trace() - k_c;
+}
+
+DruckerPrager::DruckerPrager(double density, ElasticModuli moduli, double friction_angle_rad,
+                             double cohesion_pa, double dilatancy_angle_rad)
+    : density_(density),
+      moduli_(moduli),
+      alpha_phi_(std::tan(friction_angle_rad) / plane_strain_denominator(friction_angle_rad)),
+      k_c_(3.0 * cohesion_pa / plane_strain_denominator(friction_angle_rad)),
+      sin_dilatancy_(std::sin(dilatancy_angle_rad)) {}
+
+double DruckerPrager::wave_speed() const { return std::sqrt(moduli_.p_wave() / density_); }
+
+double DruckerPrager::plastic_multiplier_rate(const Stress& stress, const Mat2& strain_rate) const {
+  const Deviator s = deviator(stress);
+  const double root_j2 = sqrt_j2(s);
+  // At the apex (s = 0) the flow direction s/√J2 is undefined; the return mapping handles it.
+  if (root_j2 <= 0.0) return 0.0;
+  const double i1 = stress.trace();
+  const double f = root_j2 + alpha_phi_ * i1 - k_c_;
+  const double tolerance =
+      kOnSurfaceRelativeTolerance * (k_c_ + std::abs(alpha_phi_ * i1) + root_j2);
+  if (f < -tolerance) return 0.0;
+
+  const double G = moduli_.shear();
+  const double K = moduli_.bulk();
+  // s:ε̇ over the in-plane block only, since ε̇zz = 0 in plane strain.
+  const double s_dot_rate = (s.plane.array() * strain_rate.array()).sum();
+  // λ̇ = (3 α_φ K tr(ε̇) + (G/√J2) s:ε̇) / (27 α_φ K sinψ + G)   (physics.md §4, Bui 2008)
+  const double rate = (3.0 * alpha_phi_ * K * strain_rate.trace() + (G / root_j2) * s_dot_rate) /
+                      (27.0 * alpha_phi_ * K * sin_dilatancy_ + G);
+  return std::max(rate, 0.0);  // unloading (λ̇ ≤ 0) is elastic
+}
+
+Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, double spin, double dt,
+                             MaterialState& state) const {
+  // Elastic part: Jaumann rotation + 2G ė + K tr(ε̇) I.
+  double rate_zz = 0.0;
+  Mat2 rate = elastic_stress_rate(stress, strain_rate, spin, moduli_, rate_zz);
+
+  // Plastic corrector −λ̇ [9K sinψ I + (G/√J2) s] (physics.md §4). I is the 3D identity, so the
+  // correction acts on σzz as well.
+  const double multiplier_rate = plastic_multiplier_rate(stress, strain_rate);
+  if (multiplier_rate > 0.0) {
+    const Deviator s = deviator(stress);
+    const double flow_scale = moduli_.shear() / sqrt_j2(s);
+    const double volumetric = 9.0 * moduli_.bulk() * sin_dilatancy_;
+    rate -= multiplier_rate * (volumetric * Mat2::Identity() + flow_scale * s.plane);
+    rate_zz -= multiplier_rate * (volumetric + flow_scale * s.zz);
+    state.plastic_strain += dt * multiplier_rate;
+  }
+
+  Stress trial;
+  trial.plane = stress.plane + dt * rate;
+  trial.zz = stress.zz + dt * rate_zz;
+  return return_to_yield_surface(trial, state);
+}
+
+Stress DruckerPrager::return_to_yield_surface(Stress stress, MaterialState& state) const {
+  // (1) Tension cracking (Bui 2008, physics.md §4): beyond the apex, −α_φ I1 + k_c < 0, shift the
+  // normal stresses by ⅓ (I1 − k_c/α_φ) so that I1 = k_c/α_φ. The apex is at infinity for φ = 0.
+  if (alpha_phi_ > 0.0 && -alpha_phi_ * stress.trace() + k_c_ < 0.0) {
+    const double shift = (stress.trace() - k_c_ / alpha_phi_) / 3.0;
+    stress.plane.diagonal().array() -= shift;
+    stress.zz -= shift;
+  }
+
+  // (2) Stress scaling (Bui 2008, physics.md §4): if √J2 exceeds the surface radius −α_φ I1 + k_c,
+  // scale the deviator s ← r s, r = (−α_φ I1 + k_c)/√J2, keeping the mean stress. After cracking
+  // the radius is zero (up to round-off, hence the clamp r ≥ 0), so the deviator vanishes.
+  const Deviator s = deviator(stress);
+  const double root_j2 = sqrt_j2(s);
+  const double radius = -alpha_phi_ * stress.trace() + k_c_;
+  if (root_j2 > 0.0 && radius < root_j2) {
+    const double ratio = std::max(radius, 0.0) / root_j2;
+    const double mean = stress.trace() / 3.0;
+    stress.plane = ratio * s.plane + mean * Mat2::Identity();
+    stress.zz = ratio * s.zz + mean;
+    // The scaling lowers √J2 by (1 − r)√J2, which is what a deviatoric plastic flow of
+    // Δλ = (1 − r)√J2 / G produces (its stress correction is −Δλ G s/√J2). Counting it keeps the
+    // accumulated plastic strain meaningful for particles that yield within one step or crack.
+    state.plastic_strain += (1.0 - ratio) * root_j2 / moduli_.shear();
+  }
+  return stress;
+}
+
+}  // namespace sphwall

@@ -1,0 +1,24 @@
+#include "physics/continuity.hpp"
+
+#include "core/parallel.hpp"
+
+namespace sphwall {
+
+void Continuity::add_rates(StepContext& ctx) {
+  ParticleSet& p = ctx.particles;
+  for_each_particle(p.soil_count(), [&](std::size_t i) {
+    double rate = 0.0;
+    for (const auto& e : ctx.neighbours.inner.row(i)) {
+      rate += p.mass[e.j] * (p.velocity[i] - p.velocity[e.j]).dot(e.grad);
+    }
+    // Dummy partners mirror the soil particle's mass (physics.md §5).
+    const std::size_t first = ctx.neighbours.boundary.begin_index(i);
+    std::size_t k = first;
+    for (const auto& e : ctx.neighbours.boundary.row(i)) {
+      rate += p.mass[i] * (p.velocity[i] - ctx.boundary_pair_velocity[k++]).dot(e.grad);
+    }
+    p.density_rate[i] += rate;
+  });
+}
+
+}  // namespace sphwall

@@ -1,0 +1,37 @@
+#include "physics/dummy_boundary.hpp"
+
+#include <algorithm>
+
+#include "core/parallel.hpp"
+
+namespace sphwall {
+
+Vec2 DummyBoundary::dummy_velocity(const Vec2& x_soil, const Vec2& v_soil, const Vec2& x_dummy,
+                                   const Vec2& normal, double depth, const Vec2& v_wall,
+                                   SlipCondition slip) const {
+  // d_A: distance of the soil particle to the surface plane through B's nearest surface point.
+  const double d_a = (x_soil - x_dummy).dot(normal) - depth;
+  const double beta = d_a > 0.0 ? std::min(beta_max_, 1.0 + depth / d_a) : beta_max_;
+  if (slip == SlipCondition::NoSlip) return (1.0 - beta) * v_soil + beta * v_wall;
+  const double vn = v_soil.dot(normal);
+  const double wn = v_wall.dot(normal);
+  return v_soil - vn * normal + ((1.0 - beta) * vn + beta * wn) * normal;
+}
+
+void DummyBoundary::prepare(StepContext& ctx) {
+  ParticleSet& p = ctx.particles;
+  const auto& rows = ctx.neighbours.boundary;
+  ctx.boundary_pair_velocity.resize(rows.total());
+  const std::size_t first_dummy = p.soil_count();
+  for_each_particle(p.soil_count(), [&](std::size_t i) {
+    std::size_t k = rows.begin_index(i);
+    for (const auto& e : rows.row(i)) {
+      const std::size_t b = static_cast<std::size_t>(e.j) - first_dummy;
+      ctx.boundary_pair_velocity[k++] =
+          dummy_velocity(p.position[i], p.velocity[i], p.position[e.j], p.boundary_normal[b],
+                         p.boundary_depth[b], p.boundary_velocity[b], p.boundary_slip[b]);
+    }
+  });
+}
+
+}  // namespace sphwall

@@ -1,0 +1,42 @@
+// An effect is one piece of physics. It declares which phases of a step it takes part in and
+// supplies the formula; the integrator owns the loop order and calls only declared phases.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "core/kernel.hpp"
+#include "core/neighbour_grid.hpp"
+#include "core/particles.hpp"
+
+namespace sphwall {
+
+enum class Phase {
+  Prepare,  // after the neighbour search, before any rate (e.g. dummy velocities per pair)
+  Rates,    // accumulate density rate, strain rate and spin
+  Forces,   // accumulate accelerations
+};
+
+// What an effect sees during a step. Nothing here is global: the integrator builds it.
+struct StepContext {
+  ParticleSet& particles;
+  const NeighbourLists& neighbours;
+  const Kernel& kernel;
+  // Velocity of the dummy particle for each entry of neighbours.boundary (physics.md §5);
+  // filled in the Prepare phase by the boundary effect.
+  std::vector<Vec2>& boundary_pair_velocity;
+  double time;
+  double dt;
+};
+
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  virtual std::string_view name() const = 0;
+  virtual bool uses(Phase phase) const = 0;
+  virtual void prepare(StepContext&) {}
+  virtual void add_rates(StepContext&) {}
+  virtual void add_forces(StepContext&) {}
+};
+
+}  // namespace sphwall

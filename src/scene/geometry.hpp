@@ -1,0 +1,38 @@
+// Geometry builders: polygons filled on the dx lattice, and dummy-particle layers behind a
+// boundary polyline with each dummy's distance and normal to the surface (physics.md §5).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace sphwall {
+
+// Signed area (positive for counter-clockwise vertices).
+double polygon_area(const std::vector<Vec2>& polygon);
+bool point_in_polygon(const std::vector<Vec2>& polygon, const Vec2& p);
+
+// Lattice points ((i + ½)dx, (j + ½)dx) inside the polygon.
+std::vector<Vec2> fill_polygon(const std::vector<Vec2>& polygon, double dx);
+
+// Where a point lies relative to a boundary surface polyline (soil on its left).
+struct SurfaceProximity {
+  double depth;  // distance to the surface
+  Vec2 normal;   // unit vector from the point to its nearest surface point
+};
+
+// For a point on the solid side of `polyline` and within `thickness` of it: its depth and
+// normal. Points beyond the polyline's two open ends are not behind it (square-cut ends).
+std::optional<SurfaceProximity> behind_surface(const std::vector<Vec2>& polyline, const Vec2& p,
+                                               double thickness);
+
+// Lattice points behind the polyline, at most layers·dx deep.
+struct DummyPoint {
+  Vec2 position;
+  SurfaceProximity surface;
+};
+std::vector<DummyPoint> fill_behind_polyline(const std::vector<Vec2>& polyline, double dx,
+                                             int layers);
+
+}  // namespace sphwall

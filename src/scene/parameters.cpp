@@ -1,0 +1,202 @@
+#include "scene/parameters.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/kernel.hpp"
+#include "physics/effect_names.hpp"
+
+namespace sphwall {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Builder {
+  std::vector<ParamSpec>& out;
+
+  ParamSpec& add(std::string key, ParamType type, std::string unit,
+                 std::optional<std::string> def, std::string meaning) {
+    ParamSpec s;
+    s.key = std::move(key);
+    s.type = type;
+    s.unit = std::move(unit);
+    s.default_toml = std::move(def);
+    s.meaning = std::move(meaning);
+    out.push_back(std::move(s));
+    return out.back();
+  }
+};
+
+ParamSpec& range(ParamSpec& s, double lo, double hi, bool lo_open = false, bool hi_open = false) {
+  s.min = lo;
+  s.max = hi;
+  s.min_exclusive = lo_open;
+  s.max_exclusive = hi_open;
+  return s;
+}
+
+std::string fmt_bound(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{:g}", v);
+}
+
+}  // namespace
+
+std::string ParamSpec::range_text() const {
+  return fmt::format("{}{}, {}{}", min_exclusive ? "(" : "[", fmt_bound(min), fmt_bound(max),
+                     max_exclusive || std::isinf(max) ? ")" : "]");
+}
+
+std::string ParamSpec::type_text() const {
+  switch (type) {
+    case ParamType::Real: return "a number";
+    case ParamType::Integer: return "an integer";
+    case ParamType::Boolean: return "true or false";
+    case ParamType::String: return "a string";
+    case ParamType::Choice: return "a string";
+    case ParamType::ChoiceList: return "an array of strings";
+    case ParamType::Point: return "a point [x, y]";
+    case ParamType::PointList: return "an array of points [[x, y], ...]";
+    case ParamType::Schedule: return "an array of pairs [[t, value], ...]";
+  }
+  return "a value";
+}
+
+ParameterTable::ParameterTable() {
+  Builder b{specs_};
+  using T = ParamType;
+
+  b.add("title", T::String, "-", "\"untitled\"", "title shown in reports");
+  b.add("description", T::String, "-", "\"\"", "what the case is and where its numbers come from");
+
+  b.add("domain.min", T::Point, "m", std::nullopt, "lower-left corner of the simulated domain");
+  b.add("domain.max", T::Point, "m", std::nullopt, "upper-right corner of the simulated domain");
+
+  range(b.add("sph.dx", T::Real, "m", std::nullopt, "initial particle spacing (lattice step)"),
+        0.0, 10.0, true);
+  range(b.add("sph.h_over_dx", T::Real, "-", "1.3", "smoothing length h as a multiple of dx"),
+        1.0, 2.5);
+  b.add("sph.kernel", T::Choice, "-", "\"cubic_spline\"", "smoothing kernel").choices =
+      kernel_names();
+
+  range(b.add("time.end", T::Real, "s", std::nullopt, "simulated end time"), 0.0, 1e5, true);
+  range(b.add("time.output_interval", T::Real, "s", std::nullopt,
+              "simulated time between particle frames (VTU)"),
+        0.0, 1e5, true);
+  range(b.add("time.series_interval", T::Real, "s", "0.001",
+              "simulated time between rows of the time series"),
+        0.0, 1e5, true);
+  range(b.add("time.cfl", T::Real, "-", "0.1", "Courant number C in dt = C h / (c + |v|max)"),
+        0.0, 0.5, true);
+
+  {
+    auto& s = b.add("effects", T::ChoiceList, "-", "[\"gravity\", \"artificial_viscosity\"]",
+                    "effects to simulate; [\"none\"] for none");
+    for (const auto& e : selectable_effects()) s.choices.push_back(e.name);
+    s.choices.push_back("none");
+  }
+
+  range(b.add("gravity.acceleration", T::Real, "m/s^2", "9.81", "1 g: gravitational acceleration"),
+        0.0, 1000.0);
+  {
+    auto& s = b.add("gravity.schedule", T::Schedule, "s, -", "[[0.0, 1.0]]",
+                    "piecewise-linear g(t)/g as [time, multiple of g] pairs");
+    s.min_items = 1;
+    s.min = 0.0;
+    s.max = 1000.0;
+  }
+
+  range(b.add("artificial_viscosity.alpha", T::Real, "-", "0.1",
+              "linear coefficient α of Monaghan's viscosity"),
+        0.0, 10.0);
+  range(b.add("artificial_viscosity.beta", T::Real, "-", "0.0",
+              "quadratic coefficient β of Monaghan's viscosity"),
+        0.0, 10.0);
+
+  range(b.add("velocity_damping.coefficient", T::Real, "1/s", "20.0",
+              "damping rate ζ of the settling force −ζv"),
+        0.0, 1e6, true);
+  range(b.add("velocity_damping.until", T::Real, "s", "1.0e9",
+              "damping acts while t < until (past time.end: the whole run)"),
+        0.0, kInf);
+
+  range(b.add("boundary.beta_max", T::Real, "-", "1.5",
+              "cap on β = 1 + d_B/d_A of the no-slip dummy velocity (Morris 1997)"),
+        1.0, 3.0);
+
+  b.add("materials.*.model", T::Choice, "-", std::nullopt, "constitutive model").choices = {
+      "linear_elastic"};
+  range(b.add("materials.*.density", T::Real, "kg/m^3", std::nullopt, "initial density ρ0"), 0.0,
+        30000.0, true);
+  range(b.add("materials.*.youngs_modulus", T::Real, "Pa", std::nullopt, "Young's modulus E"), 0.0,
+        1e12, true);
+  range(b.add("materials.*.poisson_ratio", T::Real, "-", std::nullopt, "Poisson's ratio ν"), 0.0,
+        0.5, false, true);
+
+  b.add("regions.*.material", T::String, "-", std::nullopt,
+        "name of the [materials.NAME] the region is made of");
+  b.add("regions.*.polygon", T::PointList, "m", std::nullopt,
+        "vertices of the soil polygon, filled on the dx lattice")
+      .min_items = 3;
+
+  b.add("boundaries.*.polyline", T::PointList, "m", std::nullopt,
+        "surface of a fixed boundary; the soil lies on its left going from point to point")
+      .min_items = 2;
+  range(b.add("boundaries.*.layers", T::Integer, "-", "0",
+              "rows of dummy particles; 0 = enough to cover the kernel support 2h"),
+        0.0, 50.0);
+  b.add("boundaries.*.slip", T::Choice, "-", "\"no_slip\"",
+        "no_slip (Bui/Morris dummy velocity) or free_slip (tangential velocity mirrored)")
+      .choices = {"no_slip", "free_slip"};
+
+  b.add("validation.kind", T::Choice, "-", "\"none\"", "reference the run is checked against")
+      .choices = {"none", "geostatic_column"};
+  b.add("validation.region", T::String, "-", "\"\"", "region the validation measures");
+
+  b.add("output.vtu", T::Boolean, "-", "true", "write the VTU particle series");
+}
+
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(key);
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+bool key_matches(const std::string& pattern, const std::string& concrete_key) {
+  const auto p = split_key(pattern);
+  const auto c = split_key(concrete_key);
+  if (p.size() != c.size()) return false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p[i] != "*" && p[i] != c[i]) return false;
+  }
+  return true;
+}
+
+const ParamSpec* ParameterTable::find(const std::string& concrete_key) const {
+  for (const auto& s : specs_) {
+    if (key_matches(s.key, concrete_key)) return &s;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> ParameterTable::siblings(const std::string& concrete_key) const {
+  const auto c = split_key(concrete_key);
+  std::vector<std::string> out;
+  for (const auto& s : specs_) {
+    const auto p = split_key(s.key);
+    if (p.size() != c.size()) continue;
+    bool same_parent = true;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+      if (p[i] != "*" && p[i] != c[i]) same_parent = false;
+    }
+    if (same_parent) out.push_back(p.back());
+  }
+  return out;
+}
+
+}  // namespace sphwall

@@ -1,0 +1,73 @@
+#include "scene/particle_builder.hpp"
+
+#include <fmt/format.h>
+
+#include "scene/geometry.hpp"
+
+namespace sphwall {
+
+std::vector<std::unique_ptr<Material>> build_materials(const Scene& scene) {
+  std::vector<std::unique_ptr<Material>> out;
+  for (const auto& m : scene.materials) out.push_back(make_material(m));
+  return out;
+}
+
+ParticleSet build_particles(const Scene& scene,
+                            const std::vector<std::unique_ptr<Material>>& materials,
+                            Bodies& bodies) {
+  std::vector<Diagnostic> errors;
+  ParticleSet p;
+  const double area = scene.dx * scene.dx;
+  int body = 0;
+  for (const auto& region : scene.regions) {
+    const Material& m = *materials[region.material];
+    std::size_t added = 0;
+    for (const Vec2& x : fill_polygon(region.polygon, scene.dx)) {
+      bool inside_boundary = false;
+      for (const auto& b : scene.boundaries) {
+        inside_boundary = inside_boundary ||
+                          behind_surface(b.polyline, x, b.layers * scene.dx).has_value();
+        if (inside_boundary) {
+          errors.push_back({region.where,
+                            fmt::format("region '{}' overlaps boundary '{}' at ({:g}, {:g}); keep "
+                                        "soil on the left of the boundary polyline",
+                                        region.name, b.name, x.x(), x.y())});
+          break;
+        }
+      }
+      if (inside_boundary) break;
+      p.add_soil(x, m.density() * area, m.density(), body, region.material, m.wave_speed());
+      ++added;
+    }
+    if (added == 0 && errors.empty()) {
+      errors.push_back({region.where, fmt::format("region '{}' holds no particle at dx = {:g} m; "
+                                                  "enlarge it or reduce sph.dx",
+                                                  region.name, scene.dx)});
+    }
+    bodies.names.push_back(region.name);
+    ++body;
+  }
+  const double boundary_density = materials.empty() ? 1000.0 : materials.front()->density();
+  for (const auto& b : scene.boundaries) {
+    for (const auto& d : fill_behind_polyline(b.polyline, scene.dx, b.layers)) {
+      p.add_boundary(d.position, boundary_density * area, boundary_density, body,
+                     d.surface.normal, d.surface.depth, b.slip);
+    }
+    bodies.names.push_back(b.name);
+    ++body;
+  }
+  if (!errors.empty()) throw SceneError(errors);
+  return p;
+}
+
+Box grid_box(const Scene& scene, const ParticleSet& particles) {
+  Box box = scene.domain;
+  for (const Vec2& x : particles.position) {
+    box.min = box.min.cwiseMin(x);
+    box.max = box.max.cwiseMax(x);
+  }
+  const Vec2 pad = Vec2::Constant(scene.dx);
+  return {box.min - pad, box.max + pad};
+}
+
+}  // namespace sphwall

@@ -1,0 +1,84 @@
+// A validated scene: every value checked against its declaration, defaults filled in.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/neighbour_grid.hpp"
+#include "core/types.hpp"
+#include "scene/diagnostics.hpp"
+
+namespace sphwall {
+
+struct MaterialSpec {
+  std::string name;
+  std::string model;
+  double density = 0.0;
+  double youngs_modulus = 0.0;
+  double poisson_ratio = 0.0;
+};
+
+struct RegionSpec {
+  std::string name;
+  int material = -1;  // index into Scene::materials
+  std::vector<Vec2> polygon;
+  SourceLocation where;
+};
+
+struct BoundarySpec {
+  std::string name;
+  std::vector<Vec2> polyline;
+  int layers = 0;  // resolved: never 0 after loading
+  SlipCondition slip = SlipCondition::NoSlip;
+  SourceLocation where;
+};
+
+struct GravitySchedule {
+  double acceleration = 9.81;                      // 1 g in m/s²
+  std::vector<std::pair<double, double>> factors;  // (t, g(t)/g), t increasing
+  // Piecewise-linear g(t) in m/s², held constant past the last point.
+  double at(double t) const;
+};
+
+struct Scene {
+  std::filesystem::path source;
+  std::string title;
+  std::string description;
+  Box domain;
+
+  double dx = 0.0;
+  double h_over_dx = 1.3;
+  std::string kernel;
+  double smoothing_length() const { return h_over_dx * dx; }
+
+  double end_time = 0.0;
+  double output_interval = 0.0;
+  double series_interval = 0.0;
+  double cfl = 0.1;
+
+  std::vector<std::string> effects;  // as listed (without "none")
+  bool has_effect(const std::string& name) const;
+
+  GravitySchedule gravity;
+  double viscosity_alpha = 0.1;
+  double viscosity_beta = 0.0;
+  double damping_coefficient = 0.0;
+  double damping_until = 0.0;
+  double beta_max = 1.5;
+
+  std::vector<MaterialSpec> materials;
+  std::vector<RegionSpec> regions;
+  std::vector<BoundarySpec> boundaries;
+
+  std::string validation_kind;
+  std::string validation_region;
+  bool write_vtu = true;
+
+  toml::table resolved;  // every parameter as used
+};
+
+}  // namespace sphwall

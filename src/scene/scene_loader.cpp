@@ -1,0 +1,234 @@
+#include "scene/scene_loader.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "scene/geometry.hpp"
+#include "scene/overrides.hpp"
+#include "scene/validate.hpp"
+
+namespace sphwall {
+
+namespace {
+
+Vec2 point(const toml::node& n) {
+  const auto& a = *n.as_array();
+  return {a.get(0)->value<double>().value(), a.get(1)->value<double>().value()};
+}
+
+std::vector<Vec2> points(const toml::node& n) {
+  std::vector<Vec2> out;
+  for (const auto& item : *n.as_array()) out.push_back(point(item));
+  return out;
+}
+
+struct SceneBuilder {
+  toml::table& root;
+  std::string file;
+  std::vector<Diagnostic>& errors;
+
+  const toml::node& node(const std::string& dotted) { return *root.at_path(dotted).node(); }
+  double real(const std::string& k) { return node(k).value<double>().value(); }
+  std::string text(const std::string& k) { return node(k).value<std::string>().value(); }
+  void fail(const toml::node& at, std::string message) {
+    errors.push_back({location_of(at, file), std::move(message)});
+  }
+
+  bool inside(const Box& b, const Vec2& p) const {
+    return p.x() >= b.min.x() && p.x() <= b.max.x() && p.y() >= b.min.y() && p.y() <= b.max.y();
+  }
+
+  Scene build() {
+    Scene s;
+    s.title = text("title");
+    s.description = text("description");
+    s.domain = {point(node("domain.min")), point(node("domain.max"))};
+    if (!(s.domain.max.x() > s.domain.min.x() && s.domain.max.y() > s.domain.min.y())) {
+      fail(node("domain.max"), "domain.max must lie above and right of domain.min");
+    }
+    s.dx = real("sph.dx");
+    s.h_over_dx = real("sph.h_over_dx");
+    s.kernel = text("sph.kernel");
+    s.end_time = real("time.end");
+    s.output_interval = real("time.output_interval");
+    s.series_interval = real("time.series_interval");
+    s.cfl = real("time.cfl");
+    for (const auto& e : *node("effects").as_array()) {
+      const auto name = e.value<std::string>().value();
+      if (name != "none") s.effects.push_back(name);
+    }
+    s.gravity.acceleration = real("gravity.acceleration");
+    for (const auto& p : points(node("gravity.schedule"))) s.gravity.factors.emplace_back(p.x(), p.y());
+    s.viscosity_alpha = real("artificial_viscosity.alpha");
+    s.viscosity_beta = real("artificial_viscosity.beta");
+    s.damping_coefficient = real("velocity_damping.coefficient");
+    s.damping_until = real("velocity_damping.until");
+    s.beta_max = real("boundary.beta_max");
+    s.write_vtu = node("output.vtu").value<bool>().value();
+    build_materials(s);
+    build_regions(s);
+    build_boundaries(s);
+    build_validation(s);
+    return s;
+  }
+
+  void build_materials(Scene& s) {
+    const auto* mats = root["materials"].as_table();
+    if (!mats || mats->empty()) {
+      errors.push_back({{file, 1, 1}, "no material: add a [materials.NAME] table with model, "
+                                      "density, youngs_modulus and poisson_ratio"});
+      return;
+    }
+    for (auto&& [name, n] : *mats) {
+      const std::string k = "materials." + std::string(name.str());
+      MaterialSpec m;
+      m.name = name.str();
+      m.model = text(k + ".model");
+      m.density = real(k + ".density");
+      m.youngs_modulus = real(k + ".youngs_modulus");
+      m.poisson_ratio = real(k + ".poisson_ratio");
+      s.materials.push_back(m);
+    }
+  }
+
+  void build_regions(Scene& s) {
+    const auto* regions = root["regions"].as_table();
+    if (!regions || regions->empty()) {
+      errors.push_back({{file, 1, 1}, "no soil: add a [regions.NAME] table with material and "
+                                      "polygon"});
+      return;
+    }
+    for (auto&& [name, n] : *regions) {
+      const std::string k = "regions." + std::string(name.str());
+      RegionSpec r;
+      r.name = name.str();
+      const auto material = text(k + ".material");
+      for (std::size_t m = 0; m < s.materials.size(); ++m) {
+        if (s.materials[m].name == material) r.material = static_cast<int>(m);
+      }
+      if (r.material < 0) {
+        std::vector<std::string> names;
+        for (const auto& m : s.materials) names.push_back(m.name);
+        fail(node(k + ".material"), fmt::format("region '{}' names material '{}', which is not "
+                                                "defined; defined: {}",
+                                                r.name, material, fmt::join(names, ", ")));
+      }
+      const auto& poly = node(k + ".polygon");
+      r.polygon = points(poly);
+      r.where = location_of(poly, file);
+      const auto& items = *poly.as_array();
+      for (std::size_t i = 0; i < r.polygon.size(); ++i) {
+        if (!inside(s.domain, r.polygon[i])) {
+          fail(*items.get(i), fmt::format("vertex ({:g}, {:g}) of region '{}' lies outside the "
+                                          "domain [{:g}, {:g}] x [{:g}, {:g}]; move it or enlarge "
+                                          "[domain]",
+                                          r.polygon[i].x(), r.polygon[i].y(), r.name,
+                                          s.domain.min.x(), s.domain.max.x(), s.domain.min.y(),
+                                          s.domain.max.y()));
+          break;
+        }
+      }
+      if (polygon_area(r.polygon) <= 0.0) {
+        fail(poly, fmt::format("region '{}' has no area; list its vertices counter-clockwise "
+                               "without repeating the first",
+                               r.name));
+      }
+      s.regions.push_back(std::move(r));
+    }
+  }
+
+  void build_boundaries(Scene& s) {
+    const auto* boundaries = root["boundaries"].as_table();
+    if (!boundaries) return;
+    const double support = 2.0 * s.smoothing_length();
+    const int needed = static_cast<int>(std::ceil(support / s.dx - 1e-9));
+    for (auto&& [name, n] : *boundaries) {
+      const std::string k = "boundaries." + std::string(name.str());
+      BoundarySpec b;
+      b.name = name.str();
+      const auto& line = node(k + ".polyline");
+      b.polyline = points(line);
+      b.where = location_of(line, file);
+      for (std::size_t i = 0; i < b.polyline.size(); ++i) {
+        if (!inside(s.domain, b.polyline[i])) {
+          fail(*line.as_array()->get(i),
+               fmt::format("point ({:g}, {:g}) of boundary '{}' lies outside the domain; move it "
+                           "or enlarge [domain]",
+                           b.polyline[i].x(), b.polyline[i].y(), b.name));
+          break;
+        }
+      }
+      const auto layers = node(k + ".layers").value<int64_t>().value();
+      b.layers = layers == 0 ? needed : static_cast<int>(layers);
+      if (layers != 0 && layers < needed) {
+        fail(node(k + ".layers"),
+             fmt::format("{} layers of dummy particles ({:g} m) do not cover the kernel support "
+                         "2h = {:g} m; use layers >= {} (or 0 for automatic)",
+                         layers, layers * s.dx, support, needed));
+      }
+      b.slip = text(k + ".slip") == "free_slip" ? SlipCondition::FreeSlip : SlipCondition::NoSlip;
+      s.boundaries.push_back(std::move(b));
+    }
+  }
+
+  void build_validation(Scene& s) {
+    s.validation_kind = text("validation.kind");
+    s.validation_region = text("validation.region");
+    if (s.validation_kind == "none") return;
+    bool found = false;
+    for (const auto& r : s.regions) found = found || r.name == s.validation_region;
+    if (!found) {
+      fail(node("validation.region"),
+           fmt::format("validation '{}' needs `region` to name one of the [regions.NAME] tables",
+                       s.validation_kind));
+    }
+  }
+};
+
+Scene load_table(toml::table root, const std::string& name, const std::vector<std::string>& overrides,
+                 const ParameterTable& params) {
+  std::vector<Diagnostic> errors;
+  apply_overrides(root, overrides, params, errors);
+  if (!errors.empty()) throw SceneError(errors);
+  validate_and_fill(root, params, name, errors);
+  if (!errors.empty()) throw SceneError(errors);
+  SceneBuilder builder{root, name, errors};
+  Scene scene = builder.build();
+  if (!errors.empty()) throw SceneError(errors);
+  scene.source = name;
+  scene.resolved = std::move(root);
+  return scene;
+}
+
+toml::table parse_or_throw(const std::string& text, const std::string& name) {
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    throw SceneError({{{name, static_cast<int>(std::max<uint32_t>(1, src.begin.line)),
+                        static_cast<int>(std::max<uint32_t>(1, src.begin.column))},
+                       fmt::format("TOML syntax: {}", e.description())}});
+  }
+}
+
+}  // namespace
+
+Scene load_scene_text(const std::string& text, const std::string& name,
+                      const std::vector<std::string>& overrides, const ParameterTable& params) {
+  return load_table(parse_or_throw(text, name), name, overrides, params);
+}
+
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                 const ParameterTable& params) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw SceneError({{{file.string(), 1, 1}, "cannot read the scene file; check the path"}});
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_scene_text(buffer.str(), file.string(), overrides, params);
+}
+
+}  // namespace sphwall

@@ -1,0 +1,224 @@
+// Drucker–Prager stress update (physics.md §4, Bui et al. 2008): one test per yield regime, each
+// against a stress state computed by hand.
+//
+// Shared material: E = 7.5 MPa, ν = 0.25, so G = E/(2(1+ν)) = 7.5e6/2.5 = 3 MPa and
+// K = E/(3(1−2ν)) = 7.5e6/1.5 = 5 MPa; φ = 30°, c = 10 kPa, so (plane strain)
+//   α_φ = tan30°/√(9 + 12·⅓) = (1/√3)/√13 = 1/√39 = 0.16012815380508713
+//   k_c = 3·10⁴/√13                                = 8320.502943378437 Pa
+//   apex I1 = k_c/α_φ = 3c/tanφ = 3c√3               = 51961.524227066315 Pa.
+// Reference "pure shear" state on the yield surface: σxx = σyy = σzz = −100 kPa (I1 = −300 kPa,
+// s = 0 except s_xy = τ, so √J2 = τ) with τ = k_c − α_φ I1 = k_c + 3e5 α_φ = 56358.949084904576 Pa.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "materials/drucker_prager.hpp"
+#include "materials/linear_elastic.hpp"
+
+namespace sphwall {
+namespace {
+
+constexpr double kDensity = 1800.0;
+constexpr double kDegree = std::numbers::pi / 180.0;
+const ElasticModuli kModuli{7.5e6, 0.25};
+constexpr double kShear = 3.0e6;
+constexpr double kAlpha = 0.16012815380508713;
+constexpr double kCohesionTerm = 8320.502943378437;
+constexpr double kTauOnSurface = 56358.949084904576;
+
+DruckerPrager soil(double dilatancy_deg) {
+  return DruckerPrager(kDensity, kModuli, 30.0 * kDegree, 1.0e4, dilatancy_deg * kDegree);
+}
+
+Stress make_stress(double xx, double yy, double zz, double xy) {
+  Stress s;
+  s.plane << xx, xy, xy, yy;
+  s.zz = zz;
+  return s;
+}
+
+Mat2 make_rate(double xx, double yy, double xy) {
+  Mat2 r;
+  r << xx, xy, xy, yy;
+  return r;
+}
+
+// |f| relative to the magnitudes of the terms of f.
+double relative_yield(const Stress& s, const DruckerPrager& m) {
+  const double f = drucker_prager_yield(s, m.alpha_phi(), m.k_c());
+  const double root_j2 = f - m.alpha_phi() * s.trace() + m.k_c();
+  return std::abs(f) / (m.k_c() + std::abs(m.alpha_phi() * s.trace()) + root_j2);
+}
+
+TEST(DruckerPrager, ConstantsForThirtyDegreesAndTenKilopascal) {
+  const DruckerPrager m = soil(0.0);
+  EXPECT_NEAR(m.alpha_phi(), kAlpha, 1e-15);
+  EXPECT_NEAR(m.k_c(), kCohesionTerm, 1e-9);
+  EXPECT_EQ(m.model(), "drucker_prager");
+  // wave speed √(M/ρ), M = K + 4G/3 = 5e6 + 4e6 = 9e6 Pa: √(9e6/1800) = √5000.
+  EXPECT_NEAR(m.wave_speed(), std::sqrt(5000.0), 1e-12);
+}
+
+TEST(DruckerPrager, YieldFunctionOfAHandState) {
+  // σ = (−120, −90, −100, xy 4) kPa: I1 = −310 kPa,
+  // J2 = ⅙[(σx−σy)² + (σy−σz)² + (σz−σx)²] + σxy² = ⅙(9e8 + 1e8 + 4e8) + 1.6e7 = 2.49333…e8,
+  // √J2 = 15790.292376436015, f = √J2 − 310e3 α_φ − k_c = −42169.93824651943 Pa.
+  const Stress s = make_stress(-120e3, -90e3, -100e3, 4e3);
+  EXPECT_NEAR(drucker_prager_yield(s, kAlpha, kCohesionTerm), -42169.93824651943, 1e-8);
+}
+
+TEST(DruckerPrager, ElasticInsideTheSurfaceMatchesLinearElastic) {
+  // The state above (f = −42 kPa) with ε̇ = [[1e-3, 2e-4], [2e-4, −5e-4]], ω̇xy = 1e-3, Δt = 1e-4.
+  // Jaumann [[2ω̇σxy, ω̇(σyy−σxx)], [·, −2ω̇σxy]] = [[8, 30], [30, −8]] Pa/s.
+  // tr ε̇ = 5e-4: K tr ε̇ = 2500; 2G ė = 6e6·(8.333e-4, −6.667e-4, −1.667e-4 zz, 2e-4 xy)
+  //   = (5000, −4000, −1000, 1200).
+  // σ̇ = (8 + 5000 + 2500, −8 − 4000 + 2500, −1000 + 2500, 30 + 1200) = (7508, −1508, 1500, 1230),
+  // so σ ← σ + 1e-4 σ̇ = (−119999.2492, −90000.1508, −99999.85, 4000.123).
+  const DruckerPrager m = soil(10.0);
+  const LinearElastic elastic(kDensity, kModuli);
+  const Stress start = make_stress(-120e3, -90e3, -100e3, 4e3);
+  const Mat2 rate = make_rate(1e-3, -5e-4, 2e-4);
+  MaterialState state;
+  MaterialState elastic_state;
+  const Stress out = m.update(start, rate, 1e-3, 1e-4, state);
+  const Stress expected = elastic.update(start, rate, 1e-3, 1e-4, elastic_state);
+  EXPECT_EQ(out.plane, expected.plane);
+  EXPECT_EQ(out.zz, expected.zz);
+  EXPECT_NEAR(out.plane(0, 0), -119999.2492, 1e-8);
+  EXPECT_NEAR(out.plane(1, 1), -90000.1508, 1e-8);
+  EXPECT_NEAR(out.zz, -99999.85, 1e-8);
+  EXPECT_NEAR(out.plane(0, 1), 4000.123, 1e-8);
+  EXPECT_NEAR(out.plane(1, 0), 4000.123, 1e-8);
+  EXPECT_EQ(state.plastic_strain, 0.0);
+}
+
+TEST(DruckerPrager, PlasticLoadingStaysOnTheSurface) {
+  // Pure-shear state on the surface, ψ = 30° (sinψ = ½), ε̇ = [[2e-2, 1e-2], [1e-2, −2e-2]],
+  // Δt = 1e-3, no spin. tr ε̇ = 0, s:ε̇ = 2 τ ε̇xy, so
+  //   λ̇ = (G/τ)(2τ·1e-2) / (27 α_φ K sinψ + G) = 6e4 / 13808650.38184338 = 4.345102406162181e-3.
+  // Plastic corrector −λ̇ [9K sinψ I + G s/τ]: normal −λ̇·2.25e7 = −97764.80413864908 Pa/s,
+  //   shear rate 2Gε̇xy − λ̇G = 6e4 − 13035.307… = 46964.692781513455 Pa/s;
+  //   ė_xx = −ė_yy = 2e-2 gives ±2G·2e-2 = ±1.2e5 Pa/s on the normals (ė_zz = 0).
+  // Trial (Δt = 1e-3): mean −100097.76480413864, s_xx = −s_yy = 120, s_zz = 0,
+  //   s_xy = τ + 46.964… = 56405.91377768609; √J2 = √(120² + s_xy²) = 56406.041423731884.
+  // The linear part keeps f = 0: −α_φ I1 + k_c = 56405.91377768609 = s_xy, so the scaling
+  //   r = 56405.91377768609 / 56406.041423731884 = 0.9999977370146429 removes the second-order
+  //   drift: s_xx = 119.99972844175714, s_xy = 56405.786131929155.
+  // Plastic strain: Δt λ̇ + (1 − r)√J2/G = 4.345102406162181e-6 + 4.2548681931375386e-8.
+  const DruckerPrager m = soil(30.0);
+  const Stress start = make_stress(-1e5, -1e5, -1e5, kTauOnSurface);
+  ASSERT_LT(relative_yield(start, m), 1e-14);
+  MaterialState state;
+  state.plastic_strain = 1e-3;
+  const Stress out = m.update(start, make_rate(2e-2, -2e-2, 1e-2), 0.0, 1e-3, state);
+
+  EXPECT_LT(relative_yield(out, m), 1e-9);
+  EXPECT_NEAR(out.plane(0, 0), -99977.76507569688, 1e-6);
+  EXPECT_NEAR(out.plane(1, 1), -100217.7645325804, 1e-6);
+  EXPECT_NEAR(out.zz, -100097.76480413864, 1e-6);
+  EXPECT_NEAR(out.plane(0, 1), 56405.786131929155, 1e-6);
+  EXPECT_NEAR(out.plane(1, 0), 56405.786131929155, 1e-6);
+  const double increment = state.plastic_strain - 1e-3;
+  EXPECT_GT(increment, 0.0);
+  EXPECT_NEAR(increment, 4.345102406162181e-6 + 4.2548681931375386e-8, 1e-15);
+}
+
+TEST(DruckerPrager, RadialPlasticLoadingNeedsNoReturn) {
+  // Same state, pure shear ε̇xy = 1e-2 (parallel to s), ψ = 30°: the linear consistency is exact,
+  // σxy ← τ + 1e-3·46964.692781513455, normals ← −1e5 − 1e-3·97764.80413864908 (see above), and
+  // the plastic strain grows by exactly Δt λ̇ = 4.345102406162181e-6 (no scaling needed).
+  const DruckerPrager m = soil(30.0);
+  const Stress start = make_stress(-1e5, -1e5, -1e5, kTauOnSurface);
+  MaterialState state;
+  const Stress out = m.update(start, make_rate(0.0, 0.0, 1e-2), 0.0, 1e-3, state);
+  EXPECT_LT(relative_yield(out, m), 1e-12);
+  EXPECT_NEAR(out.plane(0, 1), 56405.91377768609, 1e-6);
+  EXPECT_NEAR(out.plane(0, 0), -100097.76480413864, 1e-6);
+  EXPECT_NEAR(out.plane(1, 1), -100097.76480413864, 1e-6);
+  EXPECT_NEAR(out.zz, -100097.76480413864, 1e-6);
+  EXPECT_NEAR(state.plastic_strain, 4.345102406162181e-6, 1e-15);
+}
+
+TEST(DruckerPrager, TensionBeyondTheApexCracksToTheApex) {
+  // σ = (30, 20, 25, xy 5) kPa, no strain rate: I1 = 75 kPa, −α_φ I1 + k_c = −3689.1 < 0.
+  // Cracking shifts each normal by ⅓(75000 − 51961.524227066315) = 7679.491924311228 →
+  //   (22320.508, 12320.508, 17320.508), I1 = 3c√3 = 51961.524227066315, deviator unchanged.
+  // Then −α_φ I1 + k_c = 0 < √J2, so r = 0: σ = ⅓ I1 I = c√3 I = 17320.508075688773 I, σxy = 0.
+  // √J2 before scaling = √(½(5000² + 5000² + 0 + 2·5000²)) = √5e7 = 7071.067811865475, so the
+  //   equivalent plastic strain grows by √J2/G = 2.3570226039551583e-3.
+  const DruckerPrager m = soil(10.0);
+  const Stress start = make_stress(30e3, 20e3, 25e3, 5e3);
+  MaterialState state;
+  const Stress out = m.update(start, Mat2::Zero(), 0.0, 1e-3, state);
+  EXPECT_NEAR(out.trace(), 51961.524227066315, 1e-9 * 51961.524227066315);
+  EXPECT_NEAR(out.plane(0, 0), 17320.508075688773, 1e-9 * 17320.508075688773);
+  EXPECT_NEAR(out.plane(1, 1), 17320.508075688773, 1e-9 * 17320.508075688773);
+  EXPECT_NEAR(out.zz, 17320.508075688773, 1e-9 * 17320.508075688773);
+  EXPECT_NEAR(out.plane(0, 1), 0.0, 1e-9 * 17320.508075688773);
+  EXPECT_NEAR(state.plastic_strain, 7071.067811865475 / kShear, 1e-15);
+}
+
+TEST(DruckerPrager, UnloadingFromTheSurfaceIsElastic) {
+  // Pure-shear state on the surface, ε̇xy = −1e-2: s:ε̇ = −2τ·1e-2 < 0, tr ε̇ = 0 → λ̇ < 0, elastic.
+  // σxy ← τ + Δt·2G·(−1e-2) = τ − 1e-3·6e4 = τ − 60 Pa; normals unchanged; f = −60 Pa.
+  const DruckerPrager m = soil(30.0);
+  const LinearElastic elastic(kDensity, kModuli);
+  const Stress start = make_stress(-1e5, -1e5, -1e5, kTauOnSurface);
+  const Mat2 rate = make_rate(0.0, 0.0, -1e-2);
+  MaterialState state;
+  state.plastic_strain = 2e-3;
+  MaterialState elastic_state;
+  const Stress out = m.update(start, rate, 0.0, 1e-3, state);
+  const Stress expected = elastic.update(start, rate, 0.0, 1e-3, elastic_state);
+  EXPECT_EQ(out.plane, expected.plane);
+  EXPECT_EQ(out.zz, expected.zz);
+  EXPECT_NEAR(out.plane(0, 1), kTauOnSurface - 60.0, 1e-8);
+  EXPECT_EQ(out.plane(0, 0), -1e5);
+  EXPECT_EQ(out.zz, -1e5);
+  EXPECT_NEAR(drucker_prager_yield(out, m.alpha_phi(), m.k_c()), -60.0, 1e-8);
+  EXPECT_EQ(state.plastic_strain, 2e-3);
+}
+
+TEST(DruckerPrager, ZeroDilatancyKeepsTheMeanStressElastic) {
+  // ψ = 0: the corrector −λ̇ G s/√J2 is traceless (s includes s_zz), so I1 after a plastic step is
+  // the elastic I1. State with s_zz ≠ 0 so that dropping the zz correction would show:
+  // σ = (−130, −90, −80) kPa, mean −100 kPa, s = (−30, 10, 20) kPa, ½ s:s (normals) = 7e8;
+  // on the surface √J2 = τ_ref, so σxy = √(τ_ref² − 7e8) = 49762.74853698162 Pa.
+  // ε̇ = [[1e-3, 1e-2], [1e-2, 2e-3]] dilates (tr ε̇ = 3e-3) and shears: λ̇ > 0.
+  // Elastic I1 rate 3K tr ε̇ = 4.5e4 Pa/s → I1 = −3e5 + 45 = −299955 Pa after Δt = 1e-3.
+  const DruckerPrager m = soil(0.0);
+  const LinearElastic elastic(kDensity, kModuli);
+  const Stress start = make_stress(-130e3, -90e3, -80e3, 49762.74853698162);
+  ASSERT_LT(relative_yield(start, m), 1e-14);
+  const Mat2 rate = make_rate(1e-3, 2e-3, 1e-2);
+  MaterialState state;
+  MaterialState elastic_state;
+  const Stress out = m.update(start, rate, 0.0, 1e-3, state);
+  const Stress trial = elastic.update(start, rate, 0.0, 1e-3, elastic_state);
+  EXPECT_GT(state.plastic_strain, 0.0);
+  EXPECT_GT(std::abs(out.plane(0, 1) - trial.plane(0, 1)), 1.0);  // the deviator was corrected
+  EXPECT_NEAR(out.trace(), -299955.0, 1e-9 * 3e5);
+  EXPECT_NEAR(out.trace(), trial.trace(), 1e-9 * 3e5);
+  EXPECT_LT(relative_yield(out, m), 1e-9);
+}
+
+TEST(DruckerPrager, OnSurfaceToleranceIsRelative) {
+  // Loading shear ε̇xy = 1e-2 from just inside the surface, with a step Δt = 1e-9 so short that
+  // the elastic trial (+6e4·1e-9 = 6e-5 Pa on σxy) cannot reach the surface by itself.
+  // s_xy = τ(1 − 1e-12) (f ≈ −5.6e-8 Pa) is within round-off of f = 0 and yields:
+  //   plastic strain Δt λ̇ = 1e-9 · 4.345102406162181e-3.
+  // s_xy = τ(1 − 1e-6) (f ≈ −0.056 Pa, beyond the 1e-8 relative tolerance of
+  //   1e-8·(k_c + 3e5 α_φ + τ) ≈ 1.1e-3 Pa) is elastic: no plastic strain.
+  const DruckerPrager m = soil(30.0);
+  const Mat2 rate = make_rate(0.0, 0.0, 1e-2);
+  MaterialState touching;
+  m.update(make_stress(-1e5, -1e5, -1e5, kTauOnSurface * (1.0 - 1e-12)), rate, 0.0, 1e-9, touching);
+  EXPECT_NEAR(touching.plastic_strain, 4.345102406162181e-12, 1e-20);
+  MaterialState inside;
+  m.update(make_stress(-1e5, -1e5, -1e5, kTauOnSurface * (1.0 - 1e-6)), rate, 0.0, 1e-9, inside);
+  EXPECT_EQ(inside.plastic_strain, 0.0);
+}
+
+}  // namespace
+}  // namespace sphwall
