@@ -26,7 +26,7 @@ void ParticleSet::add_soil(const Vec2& x, double m, double rho, int body, int ma
 }
 
 void ParticleSet::add_boundary(const Vec2& x, double m, double rho, int body, const Vec2& normal,
-                               double depth, SlipCondition slip) {
+                               double depth, const Mat2& reflection, SlipCondition slip) {
   position.push_back(x);
   velocity.push_back(Vec2::Zero());
   initial_position.push_back(x);
@@ -37,6 +37,7 @@ void ParticleSet::add_boundary(const Vec2& x, double m, double rho, int body, co
   boundary_depth.push_back(depth);
   boundary_velocity.push_back(Vec2::Zero());
   boundary_slip.push_back(slip);
+  boundary_reflection.push_back(reflection);
 }
 
 }  // namespace sphwall

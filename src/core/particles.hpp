@@ -37,6 +37,7 @@ struct ParticleSet {
   std::vector<double> boundary_depth; // d_B: distance to the boundary surface
   std::vector<Vec2> boundary_velocity;
   std::vector<SlipCondition> boundary_slip;
+  std::vector<Mat2> boundary_reflection;  // mirror map across the surface (scene/geometry.hpp)
 
   std::size_t soil_count() const { return soil_count_; }
   std::size_t boundary_count() const { return position.size() - soil_count_; }
@@ -46,7 +47,7 @@ struct ParticleSet {
   // Appends a soil particle; all soil particles must be added before any boundary particle.
   void add_soil(const Vec2& x, double mass, double density, int body, int material, double c);
   void add_boundary(const Vec2& x, double mass, double density, int body, const Vec2& normal,
-                    double depth, SlipCondition slip);
+                    double depth, const Mat2& reflection, SlipCondition slip);
 
  private:
   std::size_t soil_count_ = 0;

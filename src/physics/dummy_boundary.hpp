@@ -26,11 +26,10 @@ class DummyBoundary final : public Effect {
   double beta_max_;
 };
 
-// σ_B of the in-plane stress for a dummy with the given surface normal.
-inline Mat2 dummy_stress(const Mat2& sigma_soil, const Vec2& normal, SlipCondition slip) {
+// σ_B of the in-plane stress for a dummy with the given mirror map across the surface.
+inline Mat2 dummy_stress(const Mat2& sigma_soil, const Mat2& reflection, SlipCondition slip) {
   if (slip == SlipCondition::NoSlip) return sigma_soil;
-  const Mat2 reflect = Mat2::Identity() - 2.0 * normal * normal.transpose();
-  return reflect * sigma_soil * reflect;
+  return reflection * sigma_soil * reflection.transpose();
 }
 
 }  // namespace sphwall

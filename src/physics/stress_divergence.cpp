@@ -17,7 +17,7 @@ void StressDivergence::add_forces(StepContext& ctx) {
     const std::size_t first_dummy = p.soil_count();
     for (const auto& e : ctx.neighbours.boundary.row(i)) {
       const std::size_t b = static_cast<std::size_t>(e.j) - first_dummy;
-      const Mat2 sb = dummy_stress(si, p.boundary_normal[b], p.boundary_slip[b]);
+      const Mat2 sb = dummy_stress(si, p.boundary_reflection[b], p.boundary_slip[b]);
       a += p.mass[i] * (si + sb) * e.grad;
     }
     p.acceleration[i] += a;

@@ -54,6 +54,8 @@ Vec2 left_normal(const Vec2& a, const Vec2& b) {
   return {-d.y(), d.x()};
 }
 
+Mat2 mirror(const Vec2& n) { return Mat2::Identity() - 2.0 * n * n.transpose(); }
+
 }  // namespace
 
 std::vector<Vec2> fill_polygon(const std::vector<Vec2>& polygon, double dx) {
@@ -85,6 +87,7 @@ std::optional<SurfaceProximity> behind_surface(const std::vector<Vec2>& line, co
   const Vec2 b = line[best_seg + 1];
   const Vec2 nearest = a + best_t * (b - a);
   double side;
+  Mat2 reflection = mirror(left_normal(a, b));
   if (best_t > 0.0 && best_t < 1.0) {
     side = (p - nearest).dot(left_normal(a, b));
   } else {
@@ -93,9 +96,10 @@ std::optional<SurfaceProximity> behind_surface(const std::vector<Vec2>& line, co
     if (v == 0 || v == line.size() - 1) return std::nullopt;
     const Vec2 pseudo = left_normal(line[v - 1], line[v]) + left_normal(line[v], line[v + 1]);
     side = (p - line[v]).dot(pseudo);
+    reflection = mirror(left_normal(line[v - 1], line[v])) * mirror(left_normal(line[v], line[v + 1]));
   }
   if (side >= 0.0) return std::nullopt;  // on the soil side
-  return SurfaceProximity{best, (nearest - p) / best};
+  return SurfaceProximity{best, (nearest - p) / best, reflection};
 }
 
 std::vector<DummyPoint> fill_behind_polyline(const std::vector<Vec2>& line, double dx,

@@ -20,6 +20,10 @@ std::vector<Vec2> fill_polygon(const std::vector<Vec2>& polygon, double dx);
 struct SurfaceProximity {
   double depth;  // distance to the surface
   Vec2 normal;   // unit vector from the point to its nearest surface point
+  // Mirror map across the surface: I − 2nnᵀ behind a segment; behind an inner vertex the
+  // composition of the two adjacent segments' mirrors (a point reflection at a right-angled
+  // corner), so that corner dummies mirror the soil like their neighbours do.
+  Mat2 reflection;
 };
 
 // For a point on the solid side of `polyline` and within `thickness` of it: its depth and

@@ -51,7 +51,7 @@ ParticleSet build_particles(const Scene& scene,
   for (const auto& b : scene.boundaries) {
     for (const auto& d : fill_behind_polyline(b.polyline, scene.dx, b.layers)) {
       p.add_boundary(d.position, boundary_density * area, boundary_density, body,
-                     d.surface.normal, d.surface.depth, b.slip);
+                     d.surface.normal, d.surface.depth, d.surface.reflection, b.slip);
     }
     bodies.names.push_back(b.name);
     ++body;

@@ -22,8 +22,11 @@ GeostaticFigures measure_geostatic_column(const Scene& scene, const ParticleSet&
     if (p.body_id[i] != region_index) continue;
     const Vec2 x0 = p.initial_position[i];
     if (x0.y() > hi.y() - scene.dx) top_sum -= p.position[i].y() - x0.y(), ++top_count;
+    // Below the top quarter: near the free surface the reference tends to zero and a relative
+    // error says little.
+    const double top_margin = std::max(margin, 0.25 * (hi.y() - lo.y()));
     const bool interior = x0.x() - lo.x() >= margin && hi.x() - x0.x() >= margin &&
-                          x0.y() - lo.y() >= margin && hi.y() - x0.y() >= margin;
+                          x0.y() - lo.y() >= margin && hi.y() - x0.y() >= top_margin;
     if (!interior) continue;
     // Weight of the soil above the particle per unit area: ρ0 g (H0 − y0).
     const double reference = -material.density * gravity * (hi.y() - x0.y());

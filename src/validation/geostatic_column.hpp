@@ -20,7 +20,8 @@ struct GeostaticFigures {
   double top_settlement = 0.0;               // m, mean downward displacement of the top row
 };
 
-// Interior: initial position at least `margin` from every side of the region's bounding box.
+// Interior: initial position at least `margin` from the sides and bottom of the region's
+// bounding box and below its top quarter.
 GeostaticFigures measure_geostatic_column(const Scene& scene, const ParticleSet& particles,
                                           int region_index, double gravity, double margin);
 
