@@ -2,6 +2,7 @@ add_library(sphwall_solver STATIC
   core/kernel.cpp
   core/neighbour_grid.cpp
   core/particles.cpp
+  materials/drucker_prager.cpp
   materials/linear_elastic.cpp
   materials/material_factory.cpp
   physics/artificial_viscosity.cpp

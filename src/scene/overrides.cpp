@@ -4,8 +4,9 @@
 
 namespace sphwall {
 
-void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
-                     const ParameterTable& params, std::vector<Diagnostic>& errors) {
+OverrideOrigins apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
+                                const ParameterTable& params, std::vector<Diagnostic>& errors) {
+  OverrideOrigins origins;
   for (const auto& text : overrides) {
     const std::string origin = "--set " + text;
     const auto eq = text.find('=');
@@ -38,8 +39,12 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
         ok = false;
       }
     }
-    if (ok) table->insert_or_assign(parts.back(), *fragment.get("v"));
+    if (ok) {
+      table->insert_or_assign(parts.back(), *fragment.get("v"));
+      origins[key] = text;
+    }
   }
+  return origins;
 }
 
 }  // namespace sphwall

@@ -8,12 +8,14 @@
 
 #include "scene/diagnostics.hpp"
 #include "scene/parameters.hpp"
+#include "scene/validate.hpp"
 
 namespace sphwall {
 
 // Applies each override to `root`; unparseable or unknown ones are reported in `errors`.
 // A value that is not valid TOML is taken as a string, so `--set sph.kernel=wendland_c2` works.
-void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
-                     const ParameterTable& params, std::vector<Diagnostic>& errors);
+// Returns where each overridden key came from, for error messages.
+OverrideOrigins apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
+                                const ParameterTable& params, std::vector<Diagnostic>& errors);
 
 }  // namespace sphwall

@@ -189,12 +189,13 @@ std::vector<std::string> ParameterTable::siblings(const std::string& concrete_ke
   std::vector<std::string> out;
   for (const auto& s : specs_) {
     const auto p = split_key(s.key);
-    if (p.size() != c.size()) continue;
+    if (p.size() < c.size()) continue;
     bool same_parent = true;
-    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    for (std::size_t i = 0; i + 1 < c.size(); ++i) {
       if (p[i] != "*" && p[i] != c[i]) same_parent = false;
     }
-    if (same_parent) out.push_back(p.back());
+    const std::string& name = p[c.size() - 1];
+    if (same_parent && name != "*") out.push_back(p.size() == c.size() ? name : "[" + name + "]");
   }
   return out;
 }

@@ -50,7 +50,7 @@ class ParameterTable {
   const std::vector<ParamSpec>& all() const { return specs_; }
   // The spec whose key pattern matches the concrete dotted key, or nullptr.
   const ParamSpec* find(const std::string& concrete_key) const;
-  // Concrete keys of the table that holds `concrete_key`'s siblings (for "did you mean").
+  // Names valid beside `concrete_key` in its table, sub-tables as "[name]" (for hints).
   std::vector<std::string> siblings(const std::string& concrete_key) const;
 
  private:

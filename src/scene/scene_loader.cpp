@@ -190,9 +190,9 @@ struct SceneBuilder {
 Scene load_table(toml::table root, const std::string& name, const std::vector<std::string>& overrides,
                  const ParameterTable& params) {
   std::vector<Diagnostic> errors;
-  apply_overrides(root, overrides, params, errors);
+  const OverrideOrigins origins = apply_overrides(root, overrides, params, errors);
   if (!errors.empty()) throw SceneError(errors);
-  validate_and_fill(root, params, name, errors);
+  validate_and_fill(root, params, name, origins, errors);
   if (!errors.empty()) throw SceneError(errors);
   SceneBuilder builder{root, name, errors};
   Scene scene = builder.build();

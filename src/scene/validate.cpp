@@ -21,10 +21,24 @@ namespace {
 struct Checker {
   const ParameterTable& params;
   const std::string& file;
+  const OverrideOrigins& overrides;
   std::vector<Diagnostic>& errors;
+  std::string current_key = {};
 
+  // A value given by --set is reported at the --set argument, column of the value.
   void fail(const toml::node& at, std::string message) {
+    if (auto it = overrides.find(current_key); it != overrides.end()) {
+      errors.push_back({{"--set " + it->second, 1, static_cast<int>(current_key.size()) + 2},
+                        std::move(message)});
+      return;
+    }
     errors.push_back({location_of(at, file), std::move(message)});
+  }
+  void fail_at_key(const toml::key& key, std::string message) {
+    SourceLocation where{key.source().path ? *key.source().path : file,
+                         static_cast<int>(std::max<uint32_t>(1, key.source().begin.line)),
+                         static_cast<int>(std::max<uint32_t>(1, key.source().begin.column))};
+    errors.push_back({where, std::move(message)});
   }
 
   static std::string describe(const ParamSpec& s) {
@@ -63,7 +77,8 @@ struct Checker {
     std::string best;
     std::size_t best_d = 3;
     for (const auto& n : names) {
-      const auto d = edit_distance(last, n);
+      const bool table = n.front() == '[';
+      const auto d = edit_distance(last, table ? n.substr(1, n.size() - 2) : n);
       if (d < best_d) best = n, best_d = d;
     }
     std::sort(names.begin(), names.end());
@@ -82,15 +97,17 @@ struct Checker {
         } else if (params.find(key)) {
           fail(node, fmt::format("'{}' must be {}, not a table", key, params.find(key)->type_text()));
         } else {
-          fail(node, fmt::format("unknown table [{}]; {}", key, unknown_key_hint(key)));
+          fail_at_key(k, fmt::format("unknown table [{}]; {}", key, unknown_key_hint(key)));
         }
       } else if (const ParamSpec* spec = params.find(key)) {
+        current_key = key;
         check_value(*spec, key, node);
+        current_key.clear();
       } else if (is_table_prefix(path)) {
         fail(node, fmt::format("'{}' must be a table: write it as [{}] with its keys below", key,
                                key));
       } else {
-        fail(node, fmt::format("unknown key '{}'; {}", key, unknown_key_hint(key)));
+        fail_at_key(k, fmt::format("unknown key '{}'; {}", key, unknown_key_hint(key)));
       }
       path.pop_back();
     }
@@ -304,8 +321,8 @@ struct Checker {
 }  // namespace
 
 void validate_and_fill(toml::table& root, const ParameterTable& params, const std::string& file,
-                       std::vector<Diagnostic>& errors) {
-  Checker checker{params, file, errors};
+                       const OverrideOrigins& overrides, std::vector<Diagnostic>& errors) {
+  Checker checker{params, file, overrides, errors};
   std::vector<std::string> path;
   checker.walk(root, path);
   checker.fill(root);

@@ -2,6 +2,7 @@
 // keys; fills in defaults so that the table holds every parameter as used.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -12,10 +13,13 @@
 
 namespace sphwall {
 
+// Dotted key → the "key=value" text of the --set that gave it.
+using OverrideOrigins = std::map<std::string, std::string>;
+
 SourceLocation location_of(const toml::node& node, const std::string& fallback_file);
 
 // Checks `root` against `params`; appends problems to `errors`; inserts defaults.
 void validate_and_fill(toml::table& root, const ParameterTable& params, const std::string& file,
-                       std::vector<Diagnostic>& errors);
+                       const OverrideOrigins& overrides, std::vector<Diagnostic>& errors);
 
 }  // namespace sphwall

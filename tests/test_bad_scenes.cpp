@@ -1,0 +1,88 @@
+// Every file in tests/bad_scenes holds one scene mistake. Its first two lines say what the
+// message must contain ("# expect: ...") and where it must point ("# at: line:column").
+// Each must be refused with exit code 2, a file:line:column message, and no output folder.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "run_command.hpp"
+
+namespace sphwall {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_sphwall;
+
+std::vector<std::string> bad_scene_names() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(testing::source_dir() / "tests" / "bad_scenes")) {
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string header_value(const fs::path& file, const std::string& tag) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(tag, 0) == 0) return line.substr(tag.size());
+  }
+  return {};
+}
+
+class BadScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BadScene, RefusedWithLocationAndNothingWritten) {
+  const fs::path scene = testing::source_dir() / "tests" / "bad_scenes" / (GetParam() + ".toml");
+  const std::string expect = header_value(scene, "# expect: ");
+  const std::string at = header_value(scene, "# at: ");
+  ASSERT_FALSE(expect.empty()) << "missing '# expect:' line";
+  ASSERT_FALSE(at.empty()) << "missing '# at:' line";
+  const fs::path out = testing::scratch_dir("bad_scenes/" + GetParam());
+
+  const auto result = run_sphwall("run " + scene.string() + " -o " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(expect), std::string::npos) << result.output;
+  const std::string location = scene.string() + ":" + at + ": error: ";
+  EXPECT_NE(result.output.find(location), std::string::npos)
+      << "expected a line starting '" << location << "' in:\n" << result.output;
+  EXPECT_FALSE(fs::exists(out)) << "a refused scene must leave no output folder";
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, ::testing::ValuesIn(bad_scene_names()));
+
+TEST(BadScene, CorpusHasAtLeastTenMistakes) { EXPECT_GE(bad_scene_names().size(), 10u); }
+
+TEST(BadOverride, ValueOutOfRangeNamesTheSetArgument) {
+  const fs::path scene = testing::source_dir() / "cases" / "verification" / "geostatic_column.toml";
+  const fs::path out = testing::scratch_dir("bad_override");
+  const auto result = run_sphwall("run " + scene.string() + " -o " + out.string() +
+                                  " --set time.cfl=0.9");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("--set time.cfl=0.9:1:10: error: 'time.cfl' = 0.9 is outside"),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(BadOverride, UnknownKey) {
+  const fs::path scene = testing::source_dir() / "cases" / "verification" / "geostatic_column.toml";
+  const auto result = run_sphwall("check " + scene.string() + " --set sph.spacing=0.01");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("unknown key 'sph.spacing'"), std::string::npos) << result.output;
+}
+
+TEST(BadOutput, ExistingRunIsNotOverwrittenWithoutFlag) {
+  const fs::path scene = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
+  const fs::path out = testing::scratch_dir("existing_run");
+  ASSERT_EQ(run_sphwall("run " + scene.string() + " -o " + out.string() + " --quiet").exit_code, 0);
+  const auto first = fs::last_write_time(out / "summary.json");
+  const auto again = run_sphwall("run " + scene.string() + " -o " + out.string() + " --quiet");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.output.find("already holds a run"), std::string::npos) << again.output;
+  EXPECT_EQ(fs::last_write_time(out / "summary.json"), first);
+}
+
+}  // namespace
+}  // namespace sphwall
