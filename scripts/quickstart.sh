@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# First command of the README: install what is missing, build, run the default case and say
+# where its output is.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/build.sh"
+scene="$root/cases/verification/geostatic_column.toml"
+out="$root/out/default"
+"$root/build/sphwall" run "$scene" -o "$out" --overwrite
+echo "default case finished; its output folder is $out"
