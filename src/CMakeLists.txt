@@ -5,6 +5,7 @@ add_library(sphwall_solver STATIC
   materials/drucker_prager.cpp
   materials/linear_elastic.cpp
   materials/material_factory.cpp
+  physics/artificial_stress.cpp
   physics/artificial_viscosity.cpp
   physics/continuity.cpp
   physics/dummy_boundary.cpp
@@ -19,6 +20,7 @@ add_library(sphwall_solver STATIC
   integrators/time_loop.cpp
   scene/diagnostics.cpp
   scene/geometry.cpp
+  scene/initial_stress.cpp
   scene/overrides.cpp
   scene/parameters.cpp
   scene/particle_builder.cpp
@@ -30,6 +32,7 @@ add_library(sphwall_solver STATIC
   io/resolved_scene.cpp
   io/time_series.cpp
   io/vtu_writer.cpp
+  validation/column_collapse.cpp
   validation/geostatic_column.cpp
 )
 target_include_directories(sphwall_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,6 +16,7 @@
 #include "io/resolved_scene.hpp"
 #include "io/time_series.hpp"
 #include "io/vtu_writer.hpp"
+#include "scene/initial_stress.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -99,6 +100,7 @@ int run_command(const RunOptions& options) {
     scene = load_scene(options.scene, options.overrides, params);
     materials = build_materials(scene);
     particles = build_particles(scene, materials, bodies);
+    apply_initial_stress(scene, particles);
     prepare_output_folder(options.output, options.overwrite);
   } catch (const SceneError& e) {
     print_diagnostics(e);
@@ -146,7 +148,7 @@ int run_command(const RunOptions& options) {
   summary.set_timing(loop, std::chrono::duration<double>(now - loop_start).count(),
                      std::chrono::duration<double>(now - wall_start).count(), omp_get_max_threads());
   summary.set_frames(output.frames());
-  summary.add_validation(loop);
+  summary.add_validation(loop, output.series());
   output.flush_series();
   write_text_atomically(options.output / "summary.json", summary.json().dump(2) + "\n");
   if (!options.quiet) {

@@ -2,6 +2,7 @@
 
 #include <ctime>
 
+#include "validation/column_collapse.hpp"
 #include "validation/geostatic_column.hpp"
 #include "version.hpp"
 
@@ -64,12 +65,20 @@ void RunSummary::set_timing(const TimeLoop& loop, double loop_seconds, double wa
 
 void RunSummary::set_frames(std::size_t frames) { json_["frames"] = frames; }
 
-void RunSummary::add_validation(const TimeLoop& loop) {
-  if (scene_.validation_kind != "geostatic_column") return;
+void RunSummary::add_validation(const TimeLoop& loop, const TimeSeries& series) {
   int region = 0;
   for (std::size_t r = 0; r < scene_.regions.size(); ++r) {
     if (scene_.regions[r].name == scene_.validation_region) region = static_cast<int>(r);
   }
+  if (scene_.validation_kind == "column_collapse") {
+    std::size_t ke = 0;
+    for (std::size_t c = 0; c < series.columns().size(); ++c) {
+      if (series.columns()[c].name == "kinetic_energy") ke = c;
+    }
+    json_["validation"] = to_json(measure_column_collapse(scene_, particles_, region, series, ke));
+    return;
+  }
+  if (scene_.validation_kind != "geostatic_column") return;
   // Interior: beyond the kernel support plus a particle from every side of the column.
   const double margin = loop.kernel().support_radius() + scene_.dx;
   json_["validation"] = to_json(measure_geostatic_column(scene_, particles_, region,

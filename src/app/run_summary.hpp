@@ -8,6 +8,7 @@
 
 #include "core/particles.hpp"
 #include "integrators/time_loop.hpp"
+#include "io/time_series.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene.hpp"
 
@@ -19,7 +20,7 @@ class RunSummary {
   void set_failure(const std::string& message);
   void set_timing(const TimeLoop& loop, double loop_seconds, double wall_seconds, int threads);
   void set_frames(std::size_t frames);
-  void add_validation(const TimeLoop& loop);
+  void add_validation(const TimeLoop& loop, const TimeSeries& series);
   const nlohmann::json& json() const { return json_; }
 
  private:

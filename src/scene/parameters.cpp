@@ -128,13 +128,45 @@ ParameterTable::ParameterTable() {
         1.0, 3.0);
 
   b.add("materials.*.model", T::Choice, "-", std::nullopt, "constitutive model").choices = {
-      "linear_elastic"};
+      "linear_elastic", "drucker_prager"};
   range(b.add("materials.*.density", T::Real, "kg/m^3", std::nullopt, "initial density ρ0"), 0.0,
         30000.0, true);
   range(b.add("materials.*.youngs_modulus", T::Real, "Pa", std::nullopt, "Young's modulus E"), 0.0,
         1e12, true);
   range(b.add("materials.*.poisson_ratio", T::Real, "-", std::nullopt, "Poisson's ratio ν"), 0.0,
         0.5, false, true);
+
+  {
+    auto& s = range(b.add("materials.*.friction_angle", T::Real, "deg", std::nullopt,
+                          "internal friction angle φ (Drucker–Prager)"),
+                    0.0, 70.0, false, true);
+    s.models = {"drucker_prager"};
+  }
+  range(b.add("materials.*.cohesion", T::Real, "Pa", "0.0", "cohesion c (Drucker–Prager)"), 0.0,
+        1e9)
+      .models = {"drucker_prager"};
+  range(b.add("materials.*.dilatancy_angle", T::Real, "deg", "0.0",
+              "dilatancy angle ψ of the plastic potential (0: plastically incompressible)"),
+        0.0, 70.0, false, true)
+      .models = {"drucker_prager"};
+
+  b.add("initial_stress.method", T::Choice, "-", "\"k0\"",
+        "k0: geostatic σyy = −(weight above), σxx = σzz = K0 σyy; gravity_settling: start "
+        "unstressed and let gravity load the soil")
+      .choices = {"k0", "gravity_settling"};
+  range(b.add("initial_stress.k0", T::Real, "-", "0.0",
+              "lateral earth-pressure coefficient; 0 = from the material: 1 − sin φ "
+              "(Drucker–Prager, Jaky) or ν/(1 − ν) (elastic)"),
+        0.0, 5.0);
+
+  range(b.add("artificial_stress.epsilon", T::Real, "-", "0.5",
+              "ε of the Gray–Monaghan–Swift artificial stress R = −ε σ'/ρ² (tensile σ')"),
+        0.0, 2.0);
+  b.add("artificial_stress.implied_by_cohesion", T::Boolean, "-", "true",
+        "add the artificial stress when a material has cohesion (false: only if listed)");
+  range(b.add("artificial_stress.exponent", T::Real, "-", "2.55",
+              "n in f_ij = (W(r_ij)/W(dx))^n of the artificial stress"),
+        1.0, 10.0);
 
   b.add("regions.*.material", T::String, "-", std::nullopt,
         "name of the [materials.NAME] the region is made of");
@@ -153,7 +185,7 @@ ParameterTable::ParameterTable() {
       .choices = {"no_slip", "free_slip"};
 
   b.add("validation.kind", T::Choice, "-", "\"none\"", "reference the run is checked against")
-      .choices = {"none", "geostatic_column"};
+      .choices = {"none", "geostatic_column", "column_collapse"};
   b.add("validation.region", T::String, "-", "\"\"", "region the validation measures");
 
   b.add("output.vtu", T::Boolean, "-", "true", "write the VTU particle series");

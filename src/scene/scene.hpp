@@ -20,6 +20,10 @@ struct MaterialSpec {
   double density = 0.0;
   double youngs_modulus = 0.0;
   double poisson_ratio = 0.0;
+  // Drucker–Prager only (degrees and Pa as in the scene).
+  double friction_angle = 0.0;
+  double cohesion = 0.0;
+  double dilatancy_angle = 0.0;
 };
 
 struct RegionSpec {
@@ -69,6 +73,11 @@ struct Scene {
   double damping_coefficient = 0.0;
   double damping_until = 0.0;
   double beta_max = 1.5;
+  double artificial_stress_epsilon = 0.5;
+  double artificial_stress_exponent = 2.55;
+  bool artificial_stress_implied_by_cohesion = true;
+  std::string initial_stress_method = "k0";
+  double initial_k0 = 0.0;  // 0: from the material
 
   std::vector<MaterialSpec> materials;
   std::vector<RegionSpec> regions;

@@ -66,6 +66,12 @@ struct SceneBuilder {
     s.damping_coefficient = real("velocity_damping.coefficient");
     s.damping_until = real("velocity_damping.until");
     s.beta_max = real("boundary.beta_max");
+    s.artificial_stress_epsilon = real("artificial_stress.epsilon");
+    s.artificial_stress_exponent = real("artificial_stress.exponent");
+    s.artificial_stress_implied_by_cohesion =
+        node("artificial_stress.implied_by_cohesion").value<bool>().value();
+    s.initial_stress_method = text("initial_stress.method");
+    s.initial_k0 = real("initial_stress.k0");
     s.write_vtu = node("output.vtu").value<bool>().value();
     build_materials(s);
     build_regions(s);
@@ -89,6 +95,17 @@ struct SceneBuilder {
       m.density = real(k + ".density");
       m.youngs_modulus = real(k + ".youngs_modulus");
       m.poisson_ratio = real(k + ".poisson_ratio");
+      if (m.model == "drucker_prager") {
+        m.friction_angle = real(k + ".friction_angle");
+        m.cohesion = real(k + ".cohesion");
+        m.dilatancy_angle = real(k + ".dilatancy_angle");
+        if (m.dilatancy_angle > m.friction_angle) {
+          fail(node(k + ".dilatancy_angle"),
+               fmt::format("dilatancy angle {:g}° exceeds the friction angle {:g}° of material "
+                           "'{}'; use ψ ≤ φ",
+                           m.dilatancy_angle, m.friction_angle, m.name));
+        }
+      }
       s.materials.push_back(m);
     }
   }
