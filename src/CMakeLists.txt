@@ -34,6 +34,7 @@ add_library(sphwall_solver STATIC
   io/vtu_writer.cpp
   validation/column_collapse.cpp
   validation/geostatic_column.cpp
+  validation/health.cpp
 )
 target_include_directories(sphwall_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sphwall_solver SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

@@ -19,6 +19,7 @@ add_dependencies(unit_tests sphwall)
 add_executable(command_tests
   test_bad_scenes.cpp
   test_geostatic_column.cpp
+  test_soil_cases.cpp
 )
 target_link_libraries(command_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)
 target_compile_definitions(command_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS})
@@ -26,4 +27,6 @@ add_dependencies(command_tests sphwall)
 
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
-gtest_discover_tests(command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS command)
+# Solver runs use one thread each so that ctest's parallel jobs do not oversubscribe the cores.
+gtest_discover_tests(command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS command
+                     ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -19,6 +19,7 @@
 #include "scene/initial_stress.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene_loader.hpp"
+#include "validation/health.hpp"
 
 namespace sphwall {
 
@@ -43,7 +44,10 @@ class RunOutput {
   RunOutput(const std::filesystem::path& dir, const Scene& scene)
       : dir_(dir), scene_(scene), pvd_(dir / "particles.pvd"), series_(make_series()) {}
 
-  void frame(const ParticleSet& p, double t) {
+  void frame(const ParticleSet& p, const TimeLoop& loop) {
+    const double t = loop.time();
+    health_.observe(t, min_pair_distance_over_dx(p, loop.neighbours(), scene_.dx),
+                    loop.last_scan().kinetic_energy, max_displacement(p));
     if (!scene_.write_vtu) return;
     const std::string name = fmt::format("vtu/particles_{:06}.vtu", frames_++);
     write_vtu(dir_ / name, p, t);
@@ -59,6 +63,7 @@ class RunOutput {
     series_.write_hdf5(dir_ / "series.h5");
   }
   std::size_t frames() const { return frames_; }
+  const HealthRecord& health() const { return health_; }
   const TimeSeries& series() const { return series_; }
 
  private:
@@ -66,6 +71,7 @@ class RunOutput {
   const Scene& scene_;
   PvdCollection pvd_;
   TimeSeries series_;
+  HealthRecord health_;
   std::size_t frames_ = 0;
 };
 
@@ -120,7 +126,7 @@ int run_command(const RunOptions& options) {
   int code = kOk;
   try {
     loop.initialise();
-    output.frame(particles, 0.0);
+    output.frame(particles, loop);
     output.record(loop);
     double next_frame = scene.output_interval;
     double next_row = scene.series_interval;
@@ -132,7 +138,7 @@ int run_command(const RunOptions& options) {
         next_row += scene.series_interval;
       }
       if (loop.time() >= next_frame - tiny || loop.time() >= scene.end_time - tiny) {
-        output.frame(particles, loop.time());
+        output.frame(particles, loop);
         output.flush_series();
         next_frame += scene.output_interval;
       }
@@ -148,6 +154,7 @@ int run_command(const RunOptions& options) {
   summary.set_timing(loop, std::chrono::duration<double>(now - loop_start).count(),
                      std::chrono::duration<double>(now - wall_start).count(), omp_get_max_threads());
   summary.set_frames(output.frames());
+  summary.set_health(output.health());
   summary.add_validation(loop, output.series());
   output.flush_series();
   write_text_atomically(options.output / "summary.json", summary.json().dump(2) + "\n");

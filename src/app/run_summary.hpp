@@ -11,6 +11,7 @@
 #include "io/time_series.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene.hpp"
+#include "validation/health.hpp"
 
 namespace sphwall {
 
@@ -20,6 +21,7 @@ class RunSummary {
   void set_failure(const std::string& message);
   void set_timing(const TimeLoop& loop, double loop_seconds, double wall_seconds, int threads);
   void set_frames(std::size_t frames);
+  void set_health(const HealthRecord& health) { json_["health"] = health.to_json(); }
   void add_validation(const TimeLoop& loop, const TimeSeries& series);
   const nlohmann::json& json() const { return json_; }
 

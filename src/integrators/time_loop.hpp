@@ -43,6 +43,7 @@ class TimeLoop {
   double last_dt() const { return last_dt_; }
   const ParticleScan& last_scan() const { return scan_; }
   const Kernel& kernel() const { return *kernel_; }
+  const NeighbourLists& neighbours() const { return neighbours_; }
   // Effect timers plus the solver's own phases (neighbour search, stress update, integration).
   const std::vector<PhaseTimer>& timers() const { return timers_; }
 

@@ -1,0 +1,90 @@
+// Drucker–Prager soil on the validation cases (cases/validation/): the column collapse against
+// its references, the cohesive block with and without artificial stress, the cut slope that
+// stands or fails with its cohesion.
+#include <gtest/gtest.h>
+
+#include "run_command.hpp"
+#include "summary_file.hpp"
+
+namespace sphwall {
+namespace {
+
+using testing::has_effect;
+using testing::read_summary;
+using testing::run_sphwall;
+
+nlohmann::json run_case(const std::string& scene, const std::string& name,
+                        const std::string& sets = "") {
+  const auto file = testing::source_dir() / "cases" / "validation" / scene;
+  const auto out = testing::scratch_dir(name);
+  const auto result = run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet " + sets);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  return read_summary(out);
+}
+
+// At dx = 4 mm (1,250 particles) to keep the suite short; the figures at the case's 2 mm are in
+// the README. Bounds:
+// - at rest: kinetic energy below 0.1 % of its peak (the acceptance criterion);
+// - run-out of the ≥ 2 dx thick front: Lube et al.'s 1.2 a = 0.6 was measured on sand and beads
+//   with φ ≈ 30°; a φ = 21.9° continuum runs further (physics.md §10), so the bound is from
+//   0.9 × 0.6 up to 2 × 0.6 (measured: 0.80 at 4 mm, 0.97 at 2 mm);
+// - the static wedge's surface must be steeper than the friction angle (a flatter slope could
+//   not hold the material above it) and not steeper than the Rankine 45° + φ/2 by more than 5°
+//   (measured: 30° at both resolutions, well below Rankine's 56°; see the README).
+TEST(ColumnCollapse, ComesToRestWithRunoutAndWedgeInBounds) {
+  const auto s = run_case("column_collapse.toml", "column_collapse", "--set sph.dx=0.004");
+  ASSERT_EQ(s["status"], "completed");
+  const auto& v = s["validation"];
+  EXPECT_LT(v["kinetic_energy_final_over_peak"].get<double>(), 1e-3);
+  const double lube = v["lube_2005_normalised_runout"];
+  EXPECT_DOUBLE_EQ(lube, 0.6);
+  EXPECT_GT(v["normalised_runout_thick"].get<double>(), 0.9 * lube);
+  EXPECT_LT(v["normalised_runout_thick"].get<double>(), 2.0 * lube);
+  EXPECT_GE(v["normalised_runout_farthest"].get<double>(), v["normalised_runout_thick"].get<double>());
+  EXPECT_GT(v["failure_angle_deg"].get<double>(), 21.9);
+  EXPECT_LT(v["failure_angle_deg"].get<double>(), v["rankine_angle_deg"].get<double>() + 5.0);
+  // The column keeps its top at the wall (a = 0.5: the top-left corner lies in the static wedge).
+  EXPECT_NEAR(v["final_height_m"].get<double>(), 0.1, 0.004);
+  // Cohesionless soil: the artificial stress is never constructed.
+  EXPECT_FALSE(has_effect(s, "artificial_stress"));
+  EXPECT_TRUE(has_effect(s, "dummy_boundary"));
+}
+
+// The block must stand 2 s: no NaN (status completed), no pair closer than 0.5 dx, kinetic
+// energy below 1 % of m g H (m = 486 kg/m, H = 0.6 m: 2.9 kJ/m), and no particle displaced by
+// more than 5 dx (the cantilevered ledge's elastic sag is under a millimetre; the K0 release
+// and the ledge's plastic corner account for the few centimetres measured).
+TEST(CohesiveBlock, StandsWithArtificialStress) {
+  const auto s = run_case("cohesive_block.toml", "cohesive_block");
+  ASSERT_EQ(s["status"], "completed");
+  EXPECT_TRUE(has_effect(s, "artificial_stress"));
+  const auto& h = s["health"];
+  EXPECT_GT(h["min_pair_distance_over_dx"].get<double>(), 0.5);
+  EXPECT_LT(h["peak_kinetic_energy"].get<double>(), 0.01 * 486.0 * 9.81 * 0.6);
+  EXPECT_LT(h["final_max_displacement_m"].get<double>(), 5 * 0.02);
+}
+
+// What goes wrong without it: the tensile instability clumps particles in the ledge's tension
+// zone (pairs closer than a quarter of dx) and the ledge breaks away.
+TEST(CohesiveBlock, ClumpsWithoutArtificialStress) {
+  const auto s = run_case("cohesive_block.toml", "cohesive_block_no_as",
+                          "--set artificial_stress.implied_by_cohesion=false");
+  EXPECT_FALSE(has_effect(s, "artificial_stress"));
+  const auto& h = s["health"];
+  EXPECT_LT(h["min_pair_distance_over_dx"].get<double>(), 0.25);
+  EXPECT_GT(h["final_max_displacement_m"].get<double>(), 5 * 0.02);
+}
+
+// Culmann: the 0.5 m cut needs c ≳ 1.4 kPa. At 20 kPa it stands (moves under a particle
+// spacing), at 0.3 kPa it fails (moves more than half its height).
+TEST(CutSlope, StandsWithCohesionAndFailsWhenLowered) {
+  const auto stands = run_case("cut_slope.toml", "cut_slope_stands");
+  EXPECT_LT(stands["health"]["final_max_displacement_m"].get<double>(), 0.02);
+  const auto fails = run_case("cut_slope.toml", "cut_slope_fails",
+                              "--set materials.clay.cohesion=300");
+  EXPECT_EQ(fails["status"], "completed");
+  EXPECT_GT(fails["health"]["final_max_displacement_m"].get<double>(), 0.25);
+}
+
+}  // namespace
+}  // namespace sphwall
