@@ -1,4 +1,7 @@
 add_library(sphwall_solver STATIC
+  bodies/base_contact.cpp
+  bodies/rigid_body.cpp
+  bodies/wall_geometry.cpp
   core/kernel.cpp
   core/neighbour_grid.cpp
   core/particles.cpp
@@ -14,7 +17,9 @@ add_library(sphwall_solver STATIC
   physics/gravity.cpp
   physics/strain_rate.cpp
   physics/stress_divergence.cpp
+  physics/rigid_wall.cpp
   physics/velocity_damping.cpp
+  physics/wall_soil_interaction.cpp
   integrators/numerical_failure.cpp
   integrators/step_size.cpp
   integrators/time_loop.cpp
@@ -33,6 +38,7 @@ add_library(sphwall_solver STATIC
   io/time_series.cpp
   io/vtu_writer.cpp
   validation/column_collapse.cpp
+  validation/earth_pressure.cpp
   validation/geostatic_column.cpp
   validation/health.cpp
 )

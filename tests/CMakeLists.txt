@@ -10,6 +10,7 @@ add_executable(unit_tests
   test_kernel.cpp
   test_neighbour_search.cpp
   test_output_files.cpp
+  test_rigid_wall.cpp
   test_scene_loader.cpp
 )
 target_link_libraries(unit_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)

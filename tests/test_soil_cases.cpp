@@ -88,3 +88,27 @@ TEST(CutSlope, StandsWithCohesionAndFailsWhenLowered) {
 
 }  // namespace
 }  // namespace sphwall
+
+namespace sphwall {
+namespace {
+
+// Smooth rigid wall holding dry sand (cases/verification/wall_earth_pressure.toml): held, the
+// thrust is within 15 % of ½ K0 γ H² and acts near H/3; sliding away, within 15 % of ½ Ka γ H².
+TEST(WallEarthPressure, AtRestThenActiveThrust) {
+  const auto file = testing::source_dir() / "cases" / "verification" / "wall_earth_pressure.toml";
+  const auto out = testing::scratch_dir("wall_earth_pressure");
+  const auto result = run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto s = read_summary(out);
+  const auto& v = s["validation"];
+  EXPECT_NEAR(v["at_rest_ratio"].get<double>(), 1.0, 0.15);
+  EXPECT_NEAR(v["at_rest_point_of_action_over_height"].get<double>(), 1.0 / 3.0, 0.05);
+  EXPECT_GT(v["active_samples"].get<int>(), 5);
+  EXPECT_NEAR(v["active_ratio"].get<double>(), 1.0, 0.15);
+  EXPECT_LT(v["active_thrust_N_per_m"].get<double>(), v["at_rest_thrust_N_per_m"].get<double>());
+  EXPECT_TRUE(has_effect(s, "rigid_wall"));
+  EXPECT_GT(s["wall"]["final_displacement_x_m"].get<double>(), 0.01);  // it slid away
+}
+
+}  // namespace
+}  // namespace sphwall

@@ -29,20 +29,24 @@ void print_diagnostics(const SceneError& e) {
   for (const auto& d : e.diagnostics()) fmt::print(stderr, "{}\n", d.format());
 }
 
-TimeSeries make_series() {
-  return TimeSeries({{"t", "s"},
-                     {"step", "-"},
-                     {"dt", "s"},
-                     {"gravity", "m/s^2"},
-                     {"kinetic_energy", "J/m"},
-                     {"max_speed", "m/s"}});
+TimeSeries make_series(const TimeLoop& loop) {
+  std::vector<SeriesColumn> columns{{"t", "s"},
+                                    {"step", "-"},
+                                    {"dt", "s"},
+                                    {"gravity", "m/s^2"},
+                                    {"kinetic_energy", "J/m"},
+                                    {"max_speed", "m/s"}};
+  for (const auto& e : loop.effects()) {
+    for (auto& c : e.effect->series_columns()) columns.push_back(std::move(c));
+  }
+  return TimeSeries(std::move(columns));
 }
 
 // Writes frames and series of one run into its output folder.
 class RunOutput {
  public:
-  RunOutput(const std::filesystem::path& dir, const Scene& scene)
-      : dir_(dir), scene_(scene), pvd_(dir / "particles.pvd"), series_(make_series()) {}
+  RunOutput(const std::filesystem::path& dir, const Scene& scene, const TimeLoop& loop)
+      : dir_(dir), scene_(scene), pvd_(dir / "particles.pvd"), series_(make_series(loop)) {}
 
   void frame(const ParticleSet& p, const TimeLoop& loop) {
     const double t = loop.time();
@@ -55,8 +59,11 @@ class RunOutput {
   }
   void record(const TimeLoop& loop) {
     const auto& s = loop.last_scan();
-    series_.append({loop.time(), static_cast<double>(loop.steps()), loop.last_dt(),
-                    scene_.gravity.at(loop.time()), s.kinetic_energy, s.max_speed});
+    std::vector<double> row{loop.time(), static_cast<double>(loop.steps()), loop.last_dt(),
+                            scene_.has_effect("gravity") ? scene_.gravity.at(loop.time()) : 0.0,
+                            s.kinetic_energy, s.max_speed};
+    for (const auto& e : loop.effects()) e.effect->append_series(row);
+    series_.append(std::move(row));
   }
   void flush_series() const {
     series_.write_csv(dir_ / "series.csv");
@@ -116,9 +123,9 @@ int run_command(const RunOptions& options) {
 
   write_resolved_scene(options.output / "scene.resolved.toml", scene.resolved, params);
   const Box box = grid_box(scene, particles);
-  TimeLoop loop(particles, std::move(materials), build_effects(scene, particles),
+  TimeLoop loop(particles, std::move(materials), build_effects(scene, particles, bodies),
                 make_kernel(scene.kernel, scene.smoothing_length()), box, scene.cfl);
-  RunOutput output(options.output, scene);
+  RunOutput output(options.output, scene, loop);
   RunSummary summary(scene, particles, bodies);
   Progress progress(scene.end_time, stderr);
 
@@ -156,6 +163,7 @@ int run_command(const RunOptions& options) {
   summary.set_frames(output.frames());
   summary.set_health(output.health());
   summary.add_validation(loop, output.series());
+  summary.add_walls(loop, output.series());
   output.flush_series();
   write_text_atomically(options.output / "summary.json", summary.json().dump(2) + "\n");
   if (!options.quiet) {

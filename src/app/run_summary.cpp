@@ -2,7 +2,9 @@
 
 #include <ctime>
 
+#include "physics/rigid_wall.hpp"
 #include "validation/column_collapse.hpp"
+#include "validation/earth_pressure.hpp"
 #include "validation/geostatic_column.hpp"
 #include "version.hpp"
 
@@ -65,6 +67,37 @@ void RunSummary::set_timing(const TimeLoop& loop, double loop_seconds, double wa
 
 void RunSummary::set_frames(std::size_t frames) { json_["frames"] = frames; }
 
+void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
+  std::size_t dx_col = 0, tilt_col = 0;
+  for (std::size_t c = 0; c < series.columns().size(); ++c) {
+    if (series.columns()[c].name == "wall_dx") dx_col = c;
+    if (series.columns()[c].name == "wall_tilt") tilt_col = c;
+  }
+  for (const auto& e : loop.effects()) {
+    const auto* wall = dynamic_cast<const RigidWall*>(e.effect.get());
+    if (!wall) continue;
+    const WallSnapshot s = wall->snapshot();
+    double max_dx = 0.0, max_tilt = 0.0;
+    for (std::size_t k = 0; k < series.rows(); ++k) {
+      max_dx = std::max(max_dx, std::abs(series.row(k)[dx_col]));
+      max_tilt = std::max(max_tilt, std::abs(series.row(k)[tilt_col]));
+    }
+    json_["wall"] = {{"name", wall->spec().name},
+                     {"mass_kg_per_m", wall->body().mass},
+                     {"final_displacement_x_m", s.displacement.x()},
+                     {"final_displacement_y_m", s.displacement.y()},
+                     {"final_tilt_deg", s.tilt_deg},
+                     {"max_abs_displacement_x_m", max_dx},
+                     {"max_abs_tilt_deg", max_tilt},
+                     {"final_velocity_x_m_per_s", s.velocity.x()},
+                     {"final_thrust_x_N_per_m", s.thrust.x()},
+                     {"final_thrust_y_N_per_m", s.thrust.y()},
+                     {"final_thrust_height_m", s.thrust_height},
+                     {"final_base_normal_N_per_m", s.base_normal},
+                     {"final_base_friction_N_per_m", s.base_friction}};
+  }
+}
+
 void RunSummary::add_validation(const TimeLoop& loop, const TimeSeries& series) {
   int region = 0;
   for (std::size_t r = 0; r < scene_.regions.size(); ++r) {
@@ -76,6 +109,10 @@ void RunSummary::add_validation(const TimeLoop& loop, const TimeSeries& series) 
       if (series.columns()[c].name == "kinetic_energy") ke = c;
     }
     json_["validation"] = to_json(measure_column_collapse(scene_, particles_, region, series, ke));
+    return;
+  }
+  if (scene_.validation_kind == "earth_pressure") {
+    json_["validation"] = to_json(measure_earth_pressure(scene_, region, series));
     return;
   }
   if (scene_.validation_kind != "geostatic_column") return;

@@ -23,6 +23,7 @@ class RunSummary {
   void set_frames(std::size_t frames);
   void set_health(const HealthRecord& health) { json_["health"] = health.to_json(); }
   void add_validation(const TimeLoop& loop, const TimeSeries& series);
+  void add_walls(const TimeLoop& loop, const TimeSeries& series);
   const nlohmann::json& json() const { return json_; }
 
  private:

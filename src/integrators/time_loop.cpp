@@ -52,6 +52,8 @@ void TimeLoop::run_phase(Phase phase, StepContext& ctx) {
     if (!e.uses(phase)) continue;
     ScopedTimer timer(timers_[k]);
     switch (phase) {
+      case Phase::Kick: e.kick(ctx, 0.5 * ctx.dt); break;
+      case Phase::Drift: e.drift(ctx, ctx.dt); break;
       case Phase::Prepare: e.prepare(ctx); break;
       case Phase::Rates: e.add_rates(ctx); break;
       case Phase::Forces: e.add_forces(ctx); break;
@@ -108,6 +110,11 @@ void TimeLoop::step(double max_dt) {
       p.spin[i] = 0.0;
     });
   }
+  {
+    StepContext before = context(dt);
+    run_phase(Phase::Kick, before);
+    run_phase(Phase::Drift, before);
+  }
   neighbour_search();
   time_ += dt;
   StepContext ctx = context(dt);
@@ -119,6 +126,10 @@ void TimeLoop::step(double max_dt) {
     ScopedTimer timer(timers_[integration_timer_]);
     for_each_particle(p.soil_count(),
                       [&](std::size_t i) { p.velocity[i] += 0.5 * dt * p.acceleration[i]; });
+  }
+  run_phase(Phase::Kick, ctx);
+  {
+    ScopedTimer timer(timers_[integration_timer_]);
     scan_ = scan_particles(p);
   }
   ++steps_;

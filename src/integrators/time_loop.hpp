@@ -4,6 +4,7 @@
 //   2. kick  v += ½Δt a                       6. ρ += Δt dρ/dt, σ ← material update
 //   3. drift x += Δt v                        7. Forces phase: a
 //   4. neighbour search, Prepare phase        8. kick  v += ½Δt a
+// Rigid bodies take part in the kicks (Kick phase) and the drift (Drift phase).
 #pragma once
 
 #include <chrono>
@@ -44,6 +45,7 @@ class TimeLoop {
   const ParticleScan& last_scan() const { return scan_; }
   const Kernel& kernel() const { return *kernel_; }
   const NeighbourLists& neighbours() const { return neighbours_; }
+  const std::vector<ActiveEffect>& effects() const { return effects_; }
   // Effect timers plus the solver's own phases (neighbour search, stress update, integration).
   const std::vector<PhaseTimer>& timers() const { return timers_; }
 

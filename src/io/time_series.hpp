@@ -6,12 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "core/series_column.hpp"
+
 namespace sphwall {
 
-struct SeriesColumn {
-  std::string name;
-  std::string unit;
-};
 
 class TimeSeries {
  public:

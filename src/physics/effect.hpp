@@ -8,10 +8,13 @@
 #include "core/kernel.hpp"
 #include "core/neighbour_grid.hpp"
 #include "core/particles.hpp"
+#include "core/series_column.hpp"
 
 namespace sphwall {
 
 enum class Phase {
+  Kick,     // with the soil's half-step velocity updates (rigid bodies)
+  Drift,    // with the soil's position update, before the neighbour search (rigid bodies)
   Prepare,  // after the neighbour search, before any rate (e.g. dummy velocities per pair)
   Rates,    // accumulate density rate, strain rate and spin
   Forces,   // accumulate accelerations
@@ -37,6 +40,11 @@ class Effect {
   virtual void prepare(StepContext&) {}
   virtual void add_rates(StepContext&) {}
   virtual void add_forces(StepContext&) {}
+  virtual void kick(StepContext&, double /*half_dt*/) {}
+  virtual void drift(StepContext&, double /*dt*/) {}
+  // Columns this effect adds to the time series, and their values now.
+  virtual std::vector<SeriesColumn> series_columns() const { return {}; }
+  virtual void append_series(std::vector<double>& /*row*/) const {}
 };
 
 }  // namespace sphwall

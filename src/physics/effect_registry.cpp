@@ -8,6 +8,7 @@
 #include "physics/continuity.hpp"
 #include "physics/dummy_boundary.hpp"
 #include "physics/gravity.hpp"
+#include "physics/rigid_wall.hpp"
 #include "physics/strain_rate.hpp"
 #include "physics/stress_divergence.hpp"
 #include "physics/velocity_damping.hpp"
@@ -35,7 +36,8 @@ std::unique_ptr<Effect> make_selectable(const std::string& name, const Scene& sc
 
 }  // namespace
 
-std::vector<ActiveEffect> build_effects(const Scene& scene, const ParticleSet&) {
+std::vector<ActiveEffect> build_effects(const Scene& scene, const ParticleSet& particles,
+                                        const Bodies& bodies) {
   std::vector<ActiveEffect> out;
   if (!scene.boundaries.empty()) {
     out.push_back({std::make_unique<DummyBoundary>(scene.beta_max),
@@ -46,6 +48,23 @@ std::vector<ActiveEffect> build_effects(const Scene& scene, const ParticleSet&) 
   out.push_back({std::make_unique<StressDivergence>(), "core"});
   for (const auto& name : scene.effects) {
     out.push_back({make_selectable(name, scene), "listed in effects"});
+  }
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    std::optional<GravitySchedule> gravity;
+    if (scene.has_effect("gravity")) gravity = scene.gravity;
+    std::optional<ArtificialViscosity> viscosity;
+    if (scene.has_effect("artificial_viscosity")) {
+      viscosity.emplace(scene.viscosity_alpha, scene.viscosity_beta);
+    }
+    // The base contact oscillates over 40 estimated time steps: stiff (sub-millimetre
+    // settlement) yet resolved by the explicit integration.
+    double c_max = 0.0;
+    for (double c : particles.sound_speed) c_max = std::max(c_max, c);
+    const double dt_estimate = scene.cfl * scene.smoothing_length() / std::max(c_max, 1e-12);
+    const auto [first, end] = bodies.wall_dummies[w];
+    out.push_back({std::make_unique<RigidWall>(scene.walls[w], particles, first, end, gravity,
+                                               viscosity, scene.dx, 40.0 * dt_estimate),
+                   "implied by [walls." + scene.walls[w].name + "]"});
   }
   // Cohesion lets the soil carry tension, which needs the artificial stress (physics.md §2).
   bool cohesive = false;

@@ -8,6 +8,7 @@
 
 #include "core/particles.hpp"
 #include "physics/effect.hpp"
+#include "scene/particle_builder.hpp"
 #include "scene/scene.hpp"
 
 namespace sphwall {
@@ -17,6 +18,8 @@ struct ActiveEffect {
   std::string reason;  // "core", "listed in effects", "implied by [boundaries]", ...
 };
 
-std::vector<ActiveEffect> build_effects(const Scene& scene, const ParticleSet& particles);  // particles: for effects that size per-particle state
+// `particles` and `bodies` as built from the scene (bodies locate the wall's dummies).
+std::vector<ActiveEffect> build_effects(const Scene& scene, const ParticleSet& particles,
+                                        const Bodies& bodies);
 
 }  // namespace sphwall

@@ -116,4 +116,28 @@ std::vector<DummyPoint> fill_behind_polyline(const std::vector<Vec2>& line, doub
   return out;
 }
 
+EdgeProximity nearest_edge(const std::vector<Vec2>& poly, const Vec2& p) {
+  EdgeProximity best{std::numeric_limits<double>::max(), Vec2::Zero(), Vec2::Zero()};
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const Vec2& a = poly[k];
+    const Vec2& b = poly[(k + 1) % poly.size()];
+    const Vec2 d = b - a;
+    const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const Vec2 q = a + t * d;
+    const double dist = (p - q).norm();
+    if (dist < best.distance) best = {dist, q, -left_normal(a, b)};
+  }
+  return best;
+}
+
+std::vector<DummyPoint> fill_polygon_band(const std::vector<Vec2>& polygon, double dx, int layers) {
+  std::vector<DummyPoint> out;
+  for (const Vec2& p : fill_polygon(polygon, dx)) {
+    const EdgeProximity e = nearest_edge(polygon, p);
+    if (e.distance > layers * dx || e.distance < 1e-12) continue;
+    out.push_back({p, {e.distance, (e.nearest - p) / e.distance, mirror(e.outward_normal)}});
+  }
+  return out;
+}
+
 }  // namespace sphwall

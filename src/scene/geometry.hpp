@@ -39,4 +39,17 @@ struct DummyPoint {
 std::vector<DummyPoint> fill_behind_polyline(const std::vector<Vec2>& polyline, double dx,
                                              int layers);
 
+// Nearest point of a closed polygon's boundary to p, and the outward unit normal of the edge it
+// lies on (vertices counter-clockwise).
+struct EdgeProximity {
+  double distance;
+  Vec2 nearest;
+  Vec2 outward_normal;
+};
+EdgeProximity nearest_edge(const std::vector<Vec2>& polygon, const Vec2& p);
+
+// Lattice points inside a closed polygon within layers·dx of its boundary: the dummy band of a
+// solid body whose whole outline faces soil (a wall). Reflection: mirror across the nearest edge.
+std::vector<DummyPoint> fill_polygon_band(const std::vector<Vec2>& polygon, double dx, int layers);
+
 }  // namespace sphwall

@@ -184,8 +184,34 @@ ParameterTable::ParameterTable() {
         "no_slip (Bui/Morris dummy velocity) or free_slip (tangential velocity mirrored)")
       .choices = {"no_slip", "free_slip"};
 
+  b.add("walls.*.heel", T::Point, "m", std::nullopt,
+        "back-bottom corner of the wall, on the ground; the toe lies base_width to the right");
+  range(b.add("walls.*.height", T::Real, "m", std::nullopt, "wall height H"), 0.0, 1000.0, true);
+  range(b.add("walls.*.base_width", T::Real, "m", std::nullopt, "base width b"), 0.0, 1000.0,
+        true);
+  range(b.add("walls.*.top_width", T::Real, "m", std::nullopt,
+              "top width t (≤ b; the back leans by b − t, the front is vertical)"),
+        0.0, 1000.0, true);
+  range(b.add("walls.*.density", T::Real, "kg/m^3", "2400.0", "wall density (concrete)"), 0.0,
+        30000.0, true);
+  range(b.add("walls.*.base_friction", T::Real, "-", "0.3",
+              "Coulomb friction μ between wall base and ground"),
+        0.0, 10.0);
+  range(b.add("walls.*.soil_friction", T::Real, "-", "0.0",
+              "Coulomb friction tan δ between soil and wall back (0: smooth wall)"),
+        0.0, 10.0);
+  b.add("walls.*.motion", T::Choice, "-", "\"free\"",
+        "free (slides and rotates), fixed, or no_sliding (rotation only)")
+      .choices = {"free", "fixed", "no_sliding"};
+  range(b.add("walls.*.release_time", T::Real, "s", "0.0",
+              "the wall is held fixed until this time, then moves as `motion` says"),
+        0.0, 1e9);
+  range(b.add("walls.*.contact_distance_over_dx", T::Real, "-", "0.25",
+              "soil–wall penalty threshold d0 in units of dx (paper §2.4)"),
+        0.0, 2.0);
+
   b.add("validation.kind", T::Choice, "-", "\"none\"", "reference the run is checked against")
-      .choices = {"none", "geostatic_column", "column_collapse"};
+      .choices = {"none", "geostatic_column", "column_collapse", "earth_pressure"};
   b.add("validation.region", T::String, "-", "\"\"", "region the validation measures");
 
   b.add("output.vtu", T::Boolean, "-", "true", "write the VTU particle series");

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "bodies/wall_geometry.hpp"
 #include "scene/geometry.hpp"
 
 namespace sphwall {
@@ -36,6 +39,19 @@ ParticleSet build_particles(const Scene& scene,
         }
       }
       if (inside_boundary) break;
+      for (const auto& w : scene.walls) {
+        const WallShape shape{w.height, w.base_width, w.top_width};
+        std::vector<Vec2> outline;
+        for (const Vec2& v : shape.polygon()) outline.push_back(w.heel + v);
+        if (point_in_polygon(outline, x)) {
+          errors.push_back({region.where,
+                            fmt::format("region '{}' overlaps wall '{}' at ({:g}, {:g}); cut the "
+                                        "wall's outline out of the soil polygon",
+                                        region.name, w.name, x.x(), x.y())});
+          inside_boundary = true;
+        }
+      }
+      if (inside_boundary) break;
       p.add_soil(x, m.density() * area, m.density(), body, region.material, m.wave_speed());
       ++added;
     }
@@ -54,6 +70,25 @@ ParticleSet build_particles(const Scene& scene,
                      d.surface.normal, d.surface.depth, d.surface.reflection, b.slip);
     }
     bodies.names.push_back(b.name);
+    ++body;
+  }
+  const int layers = static_cast<int>(std::ceil(2.0 * scene.smoothing_length() / scene.dx - 1e-9));
+  for (const auto& w : scene.walls) {
+    const WallShape shape{w.height, w.base_width, w.top_width};
+    std::vector<Vec2> outline;
+    for (const Vec2& v : shape.polygon()) outline.push_back(w.heel + v);
+    const std::size_t before = p.size();
+    for (const auto& d : fill_polygon_band(outline, scene.dx, layers)) {
+      p.add_boundary(d.position, boundary_density * area, boundary_density, body,
+                     d.surface.normal, d.surface.depth, d.surface.reflection,
+                     SlipCondition::FreeSlip);
+    }
+    if (p.size() == before) {
+      errors.push_back({w.where, fmt::format("wall '{}' is too thin for dx = {:g} m; refine sph.dx",
+                                             w.name, scene.dx)});
+    }
+    bodies.names.push_back(w.name);
+    bodies.wall_dummies.emplace_back(before, p.size());
     ++body;
   }
   if (!errors.empty()) throw SceneError(errors);

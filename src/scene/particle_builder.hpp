@@ -14,7 +14,8 @@
 namespace sphwall {
 
 struct Bodies {
-  std::vector<std::string> names;  // body_id → region or boundary name
+  std::vector<std::string> names;  // body_id → region, boundary or wall name
+  std::vector<std::pair<std::size_t, std::size_t>> wall_dummies;  // particle range per wall
 };
 
 std::vector<std::unique_ptr<Material>> build_materials(const Scene& scene);

@@ -41,6 +41,21 @@ struct BoundarySpec {
   SourceLocation where;
 };
 
+struct WallSpec {
+  std::string name;
+  Vec2 heel;
+  double height = 0.0;
+  double base_width = 0.0;
+  double top_width = 0.0;
+  double density = 2400.0;
+  double base_friction = 0.3;
+  double soil_friction = 0.0;
+  std::string motion = "free";
+  double release_time = 0.0;
+  double contact_distance_over_dx = 0.5;
+  SourceLocation where;
+};
+
 struct GravitySchedule {
   double acceleration = 9.81;                      // 1 g in m/s²
   std::vector<std::pair<double, double>> factors;  // (t, g(t)/g), t increasing
@@ -82,6 +97,7 @@ struct Scene {
   std::vector<MaterialSpec> materials;
   std::vector<RegionSpec> regions;
   std::vector<BoundarySpec> boundaries;
+  std::vector<WallSpec> walls;
 
   std::string validation_kind;
   std::string validation_region;

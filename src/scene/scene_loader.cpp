@@ -76,6 +76,7 @@ struct SceneBuilder {
     build_materials(s);
     build_regions(s);
     build_boundaries(s);
+    build_walls(s);
     build_validation(s);
     return s;
   }
@@ -187,6 +188,42 @@ struct SceneBuilder {
       }
       b.slip = text(k + ".slip") == "free_slip" ? SlipCondition::FreeSlip : SlipCondition::NoSlip;
       s.boundaries.push_back(std::move(b));
+    }
+  }
+
+  void build_walls(Scene& s) {
+    const auto* walls = root["walls"].as_table();
+    if (!walls) return;
+    for (auto&& [name, n] : *walls) {
+      const std::string k = "walls." + std::string(name.str());
+      WallSpec w;
+      w.name = name.str();
+      w.heel = point(node(k + ".heel"));
+      w.where = location_of(node(k + ".heel"), file);
+      w.height = real(k + ".height");
+      w.base_width = real(k + ".base_width");
+      w.top_width = real(k + ".top_width");
+      w.density = real(k + ".density");
+      w.base_friction = real(k + ".base_friction");
+      w.soil_friction = real(k + ".soil_friction");
+      w.motion = text(k + ".motion");
+      w.release_time = real(k + ".release_time");
+      w.contact_distance_over_dx = real(k + ".contact_distance_over_dx");
+      if (w.top_width > w.base_width) {
+        fail(node(k + ".top_width"), fmt::format("top width {:g} m of wall '{}' exceeds its base "
+                                                 "width {:g} m; use top_width <= base_width",
+                                                 w.top_width, w.name, w.base_width));
+      }
+      const Vec2 far(w.heel.x() + w.base_width, w.heel.y() + w.height);
+      if (!inside(s.domain, w.heel) || !inside(s.domain, far)) {
+        fail(node(k + ".heel"), fmt::format("wall '{}' reaches outside the domain; move its heel "
+                                            "or enlarge [domain]",
+                                            w.name));
+      }
+      s.walls.push_back(std::move(w));
+    }
+    if (s.walls.size() > 1) {
+      fail(*root.get("walls"), "only one wall per scene is supported; remove the others");
     }
   }
 

@@ -1,0 +1,137 @@
+#include "physics/rigid_wall.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/parallel.hpp"
+
+namespace sphwall {
+
+namespace {
+
+WallMotion motion_of(const std::string& name) {
+  if (name == "fixed") return WallMotion::Fixed;
+  if (name == "no_sliding") return WallMotion::NoSliding;
+  return WallMotion::Free;
+}
+
+// Contact points spread along the base in the body frame (heel and toe included).
+std::vector<Vec2> base_points(const WallShape& shape, const Vec2& centre_from_heel) {
+  std::vector<Vec2> pts;
+  const int n = 5;
+  for (int k = 0; k < n; ++k) {
+    pts.emplace_back(shape.base_width * k / (n - 1) - centre_from_heel.x(), -centre_from_heel.y());
+  }
+  return pts;
+}
+
+RigidBody make_body(const WallSpec& spec, const PolygonMass& mass) {
+  RigidBody body;
+  body.mass = spec.density * mass.area;
+  body.inertia = spec.density * mass.polar_moment;
+  body.position = spec.heel + mass.centroid;
+  body.motion = WallMotion::Fixed;  // until released
+  return body;
+}
+
+}  // namespace
+
+RigidWall::RigidWall(const WallSpec& spec, const ParticleSet& particles, std::size_t first_dummy,
+                     std::size_t end_dummy, std::optional<GravitySchedule> gravity,
+                     std::optional<ArtificialViscosity> viscosity, double dx,
+                     double contact_period)
+    : spec_(spec),
+      shape_{spec.height, spec.base_width, spec.top_width},
+      mass_(polygon_mass(shape_.polygon())),
+      body_(make_body(spec, mass_)),
+      initial_position_(body_.position),
+      base_(base_points(shape_, mass_.centroid), spec.heel.y(), spec.base_friction, body_.mass,
+            contact_period),
+      soil_(first_dummy, end_dummy, spec.soil_friction, spec.contact_distance_over_dx * dx,
+            std::move(viscosity)),
+      gravity_(std::move(gravity)),
+      first_(first_dummy),
+      end_(end_dummy) {
+  for (const Vec2& v : shape_.polygon()) body_polygon_.push_back(v - mass_.centroid);
+  for (std::size_t j = first_; j < end_; ++j) {
+    const std::size_t b = j - particles.soil_count();
+    dummy_body_position_.push_back(particles.position[j] - body_.position);
+    dummy_body_normal_.push_back(particles.boundary_normal[b]);
+    dummy_body_reflection_.push_back(particles.boundary_reflection[b]);
+  }
+}
+
+std::vector<Vec2> RigidWall::outline() const {
+  std::vector<Vec2> out;
+  for (const Vec2& v : body_polygon_) out.push_back(body_.to_world(v));
+  return out;
+}
+
+void RigidWall::place_dummies(ParticleSet& p) const {
+  const Mat2 r = body_.rotation();
+  const std::size_t soil = p.soil_count();
+  for (std::size_t k = 0; k < dummy_body_position_.size(); ++k) {
+    const std::size_t j = first_ + k;
+    p.position[j] = body_.position + r * dummy_body_position_[k];
+    p.boundary_velocity[j - soil] = body_.velocity_at(p.position[j]);
+    p.boundary_normal[j - soil] = r * dummy_body_normal_[k];
+    p.boundary_reflection[j - soil] = r * dummy_body_reflection_[k] * r.transpose();
+  }
+}
+
+void RigidWall::kick(StepContext& ctx, double half_dt) {
+  body_.motion = ctx.time >= spec_.release_time ? motion_of(spec_.motion) : WallMotion::Fixed;
+  body_.kick(half_dt);
+}
+
+void RigidWall::drift(StepContext& ctx, double dt) {
+  body_.drift(dt);
+  place_dummies(ctx.particles);
+}
+
+void RigidWall::add_forces(StepContext& ctx) {
+  time_ = ctx.time;
+  load_ = soil_.apply(ctx, body_, outline(), spec_.heel.y());
+  base_result_ = base_.evaluate(body_, ctx.dt);
+  const double g = gravity_ ? gravity_->at(ctx.time) : 0.0;
+  const Vec2 weight(0.0, -body_.mass * g);
+  body_.force = load_.force + base_result_.force + weight;
+  body_.torque = load_.torque + base_result_.torque;
+  if (body_.motion == WallMotion::Fixed) {
+    // Held: the base supplies whatever balances the rest; report that reaction.
+    base_result_.normal = -(load_.force.y() + weight.y());
+    base_result_.friction = -load_.force.x();
+  }
+}
+
+WallSnapshot RigidWall::snapshot() const {
+  WallSnapshot s;
+  s.displacement = body_.position - initial_position_;
+  s.tilt_deg = -body_.angle * 180.0 / std::numbers::pi;
+  s.velocity = body_.velocity;
+  s.angular_velocity = body_.angular_velocity;
+  s.thrust = load_.force;
+  s.thrust_height = std::abs(load_.force.x()) > 0.0 ? load_.horizontal_moment / load_.force.x() : 0.0;
+  s.base_normal = base_result_.normal;
+  s.base_friction = base_result_.friction;
+  s.gravity = gravity_ ? gravity_->at(time_) : 0.0;
+  return s;
+}
+
+std::vector<SeriesColumn> RigidWall::series_columns() const {
+  return {{"wall_dx", "m"},          {"wall_dy", "m"},          {"wall_tilt", "deg"},
+          {"wall_vx", "m/s"},        {"wall_vy", "m/s"},        {"wall_omega", "rad/s"},
+          {"thrust_x", "N/m"},       {"thrust_y", "N/m"},       {"thrust_height", "m"},
+          {"base_normal", "N/m"},    {"base_friction", "N/m"}};
+}
+
+void RigidWall::append_series(std::vector<double>& row) const {
+  const WallSnapshot s = snapshot();
+  for (double v : {s.displacement.x(), s.displacement.y(), s.tilt_deg, s.velocity.x(),
+                   s.velocity.y(), s.angular_velocity, s.thrust.x(), s.thrust.y(),
+                   s.thrust_height, s.base_normal, s.base_friction}) {
+    row.push_back(v);
+  }
+}
+
+}  // namespace sphwall
