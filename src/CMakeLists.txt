@@ -38,6 +38,7 @@ add_library(sphwall_solver STATIC
   io/time_series.cpp
   io/vtu_writer.cpp
   validation/column_collapse.cpp
+  validation/design_checks.cpp
   validation/earth_pressure.cpp
   validation/geostatic_column.cpp
   validation/health.cpp

@@ -4,6 +4,7 @@
 
 #include "physics/rigid_wall.hpp"
 #include "validation/column_collapse.hpp"
+#include "validation/design_checks.hpp"
 #include "validation/earth_pressure.hpp"
 #include "validation/geostatic_column.hpp"
 #include "version.hpp"
@@ -95,6 +96,28 @@ void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
                      {"final_thrust_height_m", s.thrust_height},
                      {"final_base_normal_N_per_m", s.base_normal},
                      {"final_base_friction_N_per_m", s.base_friction}};
+    // Design checks against the first Drucker–Prager soil, beside the simulated outcome.
+    for (const auto& m : scene_.materials) {
+      if (m.model != "drucker_prager") continue;
+      // Retained height: the highest soil particle within 2 dx behind the heel at the start.
+      const Vec2 heel = wall->spec().heel;
+      double retained = 0.0;
+      for (std::size_t i = 0; i < particles_.soil_count(); ++i) {
+        const Vec2& x0 = particles_.initial_position[i];
+        if (x0.x() < heel.x() && x0.x() > heel.x() - 2.0 * scene_.dx) {
+          retained = std::max(retained, x0.y() + 0.5 * scene_.dx - heel.y());
+        }
+      }
+      json_["design_checks"] =
+          to_json(design_checks(scene_, wall->spec(), m, retained), scene_);
+      json_["design_checks"]["soil_material"] = m.name;
+      json_["design_checks"]["simulated"] = {
+          {"max_abs_displacement_x_m", max_dx},
+          {"max_abs_tilt_deg", max_tilt},
+          {"slid", max_dx > 1e-3},
+          {"tilted", max_tilt > 0.1}};
+      break;
+    }
   }
 }
 

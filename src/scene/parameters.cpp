@@ -210,6 +210,16 @@ ParameterTable::ParameterTable() {
               "soil–wall penalty threshold d0 in units of dx (paper §2.4)"),
         0.0, 2.0);
 
+  range(b.add("walls.*.backfill_slope", T::Real, "deg", "0.0",
+              "slope β of the backfill surface behind the wall, for the design checks only"),
+        0.0, 60.0);
+  range(b.add("design.sliding_minimum", T::Real, "-", "1.3",
+              "minimum sliding safety factor F_s a design must reach"),
+        0.0, 100.0);
+  range(b.add("design.overturning_minimum", T::Real, "-", "1.5",
+              "minimum overturning safety factor F_t a design must reach"),
+        0.0, 100.0);
+
   b.add("validation.kind", T::Choice, "-", "\"none\"", "reference the run is checked against")
       .choices = {"none", "geostatic_column", "column_collapse", "earth_pressure"};
   b.add("validation.region", T::String, "-", "\"\"", "region the validation measures");

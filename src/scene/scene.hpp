@@ -52,7 +52,8 @@ struct WallSpec {
   double soil_friction = 0.0;
   std::string motion = "free";
   double release_time = 0.0;
-  double contact_distance_over_dx = 0.5;
+  double contact_distance_over_dx = 0.25;
+  double backfill_slope = 0.0;  // deg, design checks only
   SourceLocation where;
 };
 
@@ -98,6 +99,9 @@ struct Scene {
   std::vector<RegionSpec> regions;
   std::vector<BoundarySpec> boundaries;
   std::vector<WallSpec> walls;
+
+  double sliding_minimum = 1.3;
+  double overturning_minimum = 1.5;
 
   std::string validation_kind;
   std::string validation_region;

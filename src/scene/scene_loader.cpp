@@ -73,6 +73,8 @@ struct SceneBuilder {
     s.initial_stress_method = text("initial_stress.method");
     s.initial_k0 = real("initial_stress.k0");
     s.write_vtu = node("output.vtu").value<bool>().value();
+    s.sliding_minimum = real("design.sliding_minimum");
+    s.overturning_minimum = real("design.overturning_minimum");
     build_materials(s);
     build_regions(s);
     build_boundaries(s);
@@ -209,6 +211,7 @@ struct SceneBuilder {
       w.motion = text(k + ".motion");
       w.release_time = real(k + ".release_time");
       w.contact_distance_over_dx = real(k + ".contact_distance_over_dx");
+      w.backfill_slope = real(k + ".backfill_slope");
       if (w.top_width > w.base_width) {
         fail(node(k + ".top_width"), fmt::format("top width {:g} m of wall '{}' exceeds its base "
                                                  "width {:g} m; use top_width <= base_width",
