@@ -4,7 +4,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
-scene="$root/cases/verification/geostatic_column.toml"
+scene="$root/cases/paper/ramp_3g.toml"
 out="$root/out/default"
 "$root/build/sphwall" run "$scene" -o "$out" --overwrite
 echo "default case finished; its output folder is $out"

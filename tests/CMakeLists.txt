@@ -20,6 +20,7 @@ add_dependencies(unit_tests sphwall)
 add_executable(command_tests
   test_bad_scenes.cpp
   test_geostatic_column.cpp
+  test_paper_cases.cpp
   test_soil_cases.cpp
 )
 target_link_libraries(command_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)

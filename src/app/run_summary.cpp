@@ -80,6 +80,7 @@ void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
     const WallSnapshot s = wall->snapshot();
     double max_dx = 0.0, max_tilt = 0.0;
     for (std::size_t k = 0; k < series.rows(); ++k) {
+      if (series.row(k)[0] < wall->spec().zero_time) continue;  // before the gauges were zeroed
       max_dx = std::max(max_dx, std::abs(series.row(k)[dx_col]));
       max_tilt = std::max(max_tilt, std::abs(series.row(k)[tilt_col]));
     }
@@ -96,6 +97,17 @@ void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
                      {"final_thrust_height_m", s.thrust_height},
                      {"final_base_normal_N_per_m", s.base_normal},
                      {"final_base_friction_N_per_m", s.base_friction}};
+    if (scene_.reference_displacement_mm >= 0.0 || scene_.reference_tilt_deg >= 0.0) {
+      nlohmann::json c = {{"source", scene_.reference_source},
+                          {"ours_final_displacement_mm", 1000.0 * s.displacement.x()},
+                          {"ours_max_tilt_deg", max_tilt},
+                          {"note", "geometry reconstructed: magnitudes differ, trends compare"}};
+      if (scene_.reference_displacement_mm >= 0.0) {
+        c["paper_displacement_mm"] = scene_.reference_displacement_mm;
+      }
+      if (scene_.reference_tilt_deg >= 0.0) c["paper_tilt_deg"] = scene_.reference_tilt_deg;
+      json_["paper_comparison"] = c;
+    }
     // Design checks against the first Drucker–Prager soil, beside the simulated outcome.
     for (const auto& m : scene_.materials) {
       if (m.model != "drucker_prager") continue;

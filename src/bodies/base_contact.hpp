@@ -28,7 +28,8 @@ class BaseContact {
   // Forces for the current state; `dt` advances the tangential springs.
   BaseContactResult evaluate(const RigidBody& body, double dt);
 
-  double normal_stiffness() const { return k_normal_; }
+  double normal_stiffness() const { return k_normal_; }  // per point
+  double total_normal_stiffness() const { return k_normal_ * static_cast<double>(points_.size()); }
 
  private:
   std::vector<Vec2> points_;

@@ -26,7 +26,6 @@ void RigidBody::kick(double half_dt) {
   }
   velocity += half_dt * force / mass;
   angular_velocity += half_dt * torque / inertia;
-  if (motion == WallMotion::NoSliding) velocity.x() = 0.0;
 }
 
 void RigidBody::drift(double dt) {

@@ -1,6 +1,7 @@
 #include "physics/rigid_wall.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/parallel.hpp"
@@ -9,10 +10,15 @@ namespace sphwall {
 
 namespace {
 
+// "no_sliding" keeps the body free (it may still rotate about its toe and lift its heel);
+// its base sticks instead: the Coulomb cap of the base contact is removed.
 WallMotion motion_of(const std::string& name) {
-  if (name == "fixed") return WallMotion::Fixed;
-  if (name == "no_sliding") return WallMotion::NoSliding;
-  return WallMotion::Free;
+  return name == "fixed" ? WallMotion::Fixed : WallMotion::Free;
+}
+
+double base_friction_of(const WallSpec& spec) {
+  return spec.motion == "no_sliding" ? std::numeric_limits<double>::infinity()
+                                     : spec.base_friction;
 }
 
 // Contact points spread along the base in the body frame (heel and toe included).
@@ -45,7 +51,7 @@ RigidWall::RigidWall(const WallSpec& spec, const ParticleSet& particles, std::si
       mass_(polygon_mass(shape_.polygon())),
       body_(make_body(spec, mass_)),
       initial_position_(body_.position),
-      base_(base_points(shape_, mass_.centroid), spec.heel.y(), spec.base_friction, body_.mass,
+      base_(base_points(shape_, mass_.centroid), spec.heel.y(), base_friction_of(spec), body_.mass,
             contact_period),
       soil_(first_dummy, end_dummy, spec.soil_friction, spec.contact_distance_over_dx * dx,
             std::move(viscosity)),
@@ -53,6 +59,12 @@ RigidWall::RigidWall(const WallSpec& spec, const ParticleSet& particles, std::si
       first_(first_dummy),
       end_(end_dummy) {
   for (const Vec2& v : shape_.polygon()) body_polygon_.push_back(v - mass_.centroid);
+  // Start resting on the base: sunk by the static penetration M g(0) / k so the base carries
+  // the weight (and friction) from the first step instead of the wall dropping onto it.
+  if (gravity_) {
+    body_.position.y() -= body_.mass * gravity_->at(0.0) / base_.total_normal_stiffness();
+    initial_position_ = body_.position;
+  }
   for (std::size_t j = first_; j < end_; ++j) {
     const std::size_t b = j - particles.soil_count();
     dummy_body_position_.push_back(particles.position[j] - body_.position);
@@ -80,6 +92,11 @@ void RigidWall::place_dummies(ParticleSet& p) const {
 }
 
 void RigidWall::kick(StepContext& ctx, double half_dt) {
+  if (!zeroed_ && ctx.time >= spec_.zero_time) {
+    initial_position_ = body_.position;
+    initial_angle_ = body_.angle;
+    zeroed_ = true;
+  }
   body_.motion = ctx.time >= spec_.release_time ? motion_of(spec_.motion) : WallMotion::Fixed;
   body_.kick(half_dt);
 }
@@ -107,7 +124,7 @@ void RigidWall::add_forces(StepContext& ctx) {
 WallSnapshot RigidWall::snapshot() const {
   WallSnapshot s;
   s.displacement = body_.position - initial_position_;
-  s.tilt_deg = -body_.angle * 180.0 / std::numbers::pi;
+  s.tilt_deg = -(body_.angle - initial_angle_) * 180.0 / std::numbers::pi;
   s.velocity = body_.velocity;
   s.angular_velocity = body_.angular_velocity;
   s.thrust = load_.force;

@@ -60,7 +60,9 @@ class RigidWall final : public Effect {
   PolygonMass mass_;  // per unit density
   RigidBody body_;
   std::vector<Vec2> body_polygon_;  // relative to the centre of mass
-  Vec2 initial_position_;
+  Vec2 initial_position_;  // reference of the reported displacement (reset at zero_time)
+  double initial_angle_ = 0.0;
+  bool zeroed_ = false;
   BaseContact base_;
   WallSoilInteraction soil_;
   std::optional<GravitySchedule> gravity_;

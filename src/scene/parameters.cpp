@@ -201,10 +201,14 @@ ParameterTable::ParameterTable() {
               "Coulomb friction tan δ between soil and wall back (0: smooth wall)"),
         0.0, 10.0);
   b.add("walls.*.motion", T::Choice, "-", "\"free\"",
-        "free (slides and rotates), fixed, or no_sliding (rotation only)")
+        "free (slides and rotates), fixed, or no_sliding (the base sticks; it may still tip)")
       .choices = {"free", "fixed", "no_sliding"};
   range(b.add("walls.*.release_time", T::Real, "s", "0.0",
               "the wall is held fixed until this time, then moves as `motion` says"),
+        0.0, 1e9);
+  range(b.add("walls.*.zero_time", T::Real, "s", "0.0",
+              "displacement and tilt are measured from the wall's state at this time (gauges "
+              "zeroed after settling)"),
         0.0, 1e9);
   range(b.add("walls.*.contact_distance_over_dx", T::Real, "-", "0.25",
               "soil–wall penalty threshold d0 in units of dx (paper §2.4)"),
@@ -219,6 +223,14 @@ ParameterTable::ParameterTable() {
   range(b.add("design.overturning_minimum", T::Real, "-", "1.5",
               "minimum overturning safety factor F_t a design must reach"),
         0.0, 100.0);
+
+  b.add("reference.source", T::String, "-", "\"\"", "where the reference values come from");
+  range(b.add("reference.wall_displacement_mm", T::Real, "mm", "-1.0",
+              "published final wall displacement to compare with (−1: none)"),
+        -1.0, 1e6);
+  range(b.add("reference.wall_tilt_deg", T::Real, "deg", "-1.0",
+              "published final wall tilt to compare with (−1: none)"),
+        -1.0, 90.0);
 
   b.add("validation.kind", T::Choice, "-", "\"none\"", "reference the run is checked against")
       .choices = {"none", "geostatic_column", "column_collapse", "earth_pressure"};

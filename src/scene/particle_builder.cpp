@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "bodies/wall_geometry.hpp"
@@ -14,6 +15,33 @@ std::vector<std::unique_ptr<Material>> build_materials(const Scene& scene) {
   for (const auto& m : scene.materials) out.push_back(make_material(m));
   return out;
 }
+
+namespace {
+
+std::vector<Vec2> wall_outline(const WallSpec& w) {
+  std::vector<Vec2> outline;
+  for (const Vec2& v : WallShape{w.height, w.base_width, w.top_width}.polygon()) {
+    outline.push_back(w.heel + v);
+  }
+  return outline;
+}
+
+bool too_close_to_a_surface(const Scene& scene, const Vec2& x) {
+  const double gap = 0.5 * scene.dx * (1.0 - 1e-9);
+  for (const auto& w : scene.walls) {
+    if (nearest_edge(wall_outline(w), x).distance < gap) return true;
+  }
+  for (const auto& b : scene.boundaries) {
+    for (std::size_t k = 0; k + 1 < b.polyline.size(); ++k) {
+      const Vec2 a = b.polyline[k], d = b.polyline[k + 1] - a;
+      const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      if ((x - (a + t * d)).norm() < gap) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
 
 ParticleSet build_particles(const Scene& scene,
                             const std::vector<std::unique_ptr<Material>>& materials,
@@ -40,10 +68,7 @@ ParticleSet build_particles(const Scene& scene,
       }
       if (inside_boundary) break;
       for (const auto& w : scene.walls) {
-        const WallShape shape{w.height, w.base_width, w.top_width};
-        std::vector<Vec2> outline;
-        for (const Vec2& v : shape.polygon()) outline.push_back(w.heel + v);
-        if (point_in_polygon(outline, x)) {
+        if (point_in_polygon(wall_outline(w), x)) {
           errors.push_back({region.where,
                             fmt::format("region '{}' overlaps wall '{}' at ({:g}, {:g}); cut the "
                                         "wall's outline out of the soil polygon",
@@ -52,6 +77,9 @@ ParticleSet build_particles(const Scene& scene,
         }
       }
       if (inside_boundary) break;
+      // Keep half a spacing between soil and any solid surface, as a lattice-aligned surface
+      // does by construction; closer particles would start inside the dummies' support.
+      if (too_close_to_a_surface(scene, x)) continue;
       p.add_soil(x, m.density() * area, m.density(), body, region.material, m.wave_speed());
       ++added;
     }
@@ -74,11 +102,8 @@ ParticleSet build_particles(const Scene& scene,
   }
   const int layers = static_cast<int>(std::ceil(2.0 * scene.smoothing_length() / scene.dx - 1e-9));
   for (const auto& w : scene.walls) {
-    const WallShape shape{w.height, w.base_width, w.top_width};
-    std::vector<Vec2> outline;
-    for (const Vec2& v : shape.polygon()) outline.push_back(w.heel + v);
     const std::size_t before = p.size();
-    for (const auto& d : fill_polygon_band(outline, scene.dx, layers)) {
+    for (const auto& d : fill_polygon_band(wall_outline(w), scene.dx, layers)) {
       p.add_boundary(d.position, boundary_density * area, boundary_density, body,
                      d.surface.normal, d.surface.depth, d.surface.reflection,
                      SlipCondition::FreeSlip);

@@ -52,6 +52,7 @@ struct WallSpec {
   double soil_friction = 0.0;
   std::string motion = "free";
   double release_time = 0.0;
+  double zero_time = 0.0;
   double contact_distance_over_dx = 0.25;
   double backfill_slope = 0.0;  // deg, design checks only
   SourceLocation where;
@@ -102,6 +103,10 @@ struct Scene {
 
   double sliding_minimum = 1.3;
   double overturning_minimum = 1.5;
+
+  std::string reference_source;
+  double reference_displacement_mm = -1.0;  // < 0: none
+  double reference_tilt_deg = -1.0;
 
   std::string validation_kind;
   std::string validation_region;

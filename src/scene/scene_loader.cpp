@@ -73,6 +73,9 @@ struct SceneBuilder {
     s.initial_stress_method = text("initial_stress.method");
     s.initial_k0 = real("initial_stress.k0");
     s.write_vtu = node("output.vtu").value<bool>().value();
+    s.reference_source = text("reference.source");
+    s.reference_displacement_mm = real("reference.wall_displacement_mm");
+    s.reference_tilt_deg = real("reference.wall_tilt_deg");
     s.sliding_minimum = real("design.sliding_minimum");
     s.overturning_minimum = real("design.overturning_minimum");
     build_materials(s);
@@ -210,6 +213,7 @@ struct SceneBuilder {
       w.soil_friction = real(k + ".soil_friction");
       w.motion = text(k + ".motion");
       w.release_time = real(k + ".release_time");
+      w.zero_time = real(k + ".zero_time");
       w.contact_distance_over_dx = real(k + ".contact_distance_over_dx");
       w.backfill_slope = real(k + ".backfill_slope");
       if (w.top_width > w.base_width) {
