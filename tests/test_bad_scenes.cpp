@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
 
@@ -82,6 +83,25 @@ TEST(BadOutput, ExistingRunIsNotOverwrittenWithoutFlag) {
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.output.find("already holds a run"), std::string::npos) << again.output;
   EXPECT_EQ(fs::last_write_time(out / "summary.json"), first);
+}
+
+// An explicit damping rate far beyond what the step can integrate (ζ Δt ≫ 1) makes the velocities
+// grow without bound: exit code 3, a message naming step, time, particle and quantity, and the
+// frames and summary written so far are kept.
+TEST(NumericalFailure, ExitsThreeAndKeepsItsWork) {
+  const fs::path scene = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
+  const fs::path out = testing::scratch_dir("numerical_failure");
+  const auto result = run_sphwall("run " + scene.string() + " -o " + out.string() +
+                                  " --quiet --set time.end=0.5 --set effects=[\\\"gravity\\\",\\\"velocity_damping\\\"]"
+                                  " --set velocity_damping.coefficient=1e6");
+  EXPECT_EQ(result.exit_code, 3) << result.output;
+  EXPECT_NE(result.output.find("numerical failure at step "), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find(", particle "), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("non-finite"), std::string::npos) << result.output;
+  EXPECT_TRUE(fs::exists(out / "vtu" / "particles_000000.vtu"));
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["status"], "numerical_failure");
 }
 
 }  // namespace

@@ -69,20 +69,18 @@ void RunSummary::set_timing(const TimeLoop& loop, double loop_seconds, double wa
 void RunSummary::set_frames(std::size_t frames) { json_["frames"] = frames; }
 
 void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
-  std::size_t dx_col = 0, tilt_col = 0;
-  for (std::size_t c = 0; c < series.columns().size(); ++c) {
-    if (series.columns()[c].name == "wall_dx") dx_col = c;
-    if (series.columns()[c].name == "wall_tilt") tilt_col = c;
-  }
+  const auto t = series.column("t");
+  const auto wall_dx = series.column("wall_dx");
+  const auto wall_tilt = series.column("wall_tilt");
   for (const auto& e : loop.effects()) {
     const auto* wall = dynamic_cast<const RigidWall*>(e.effect.get());
     if (!wall) continue;
     const WallSnapshot s = wall->snapshot();
     double max_dx = 0.0, max_tilt = 0.0;
-    for (std::size_t k = 0; k < series.rows(); ++k) {
-      if (series.row(k)[0] < wall->spec().zero_time) continue;  // before the gauges were zeroed
-      max_dx = std::max(max_dx, std::abs(series.row(k)[dx_col]));
-      max_tilt = std::max(max_tilt, std::abs(series.row(k)[tilt_col]));
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (t[k] < wall->spec().zero_time) continue;  // before the gauges were zeroed
+      max_dx = std::max(max_dx, std::abs(wall_dx[k]));
+      max_tilt = std::max(max_tilt, std::abs(wall_tilt[k]));
     }
     json_["wall"] = {{"name", wall->spec().name},
                      {"mass_kg_per_m", wall->body().mass},
@@ -139,11 +137,8 @@ void RunSummary::add_validation(const TimeLoop& loop, const TimeSeries& series) 
     if (scene_.regions[r].name == scene_.validation_region) region = static_cast<int>(r);
   }
   if (scene_.validation_kind == "column_collapse") {
-    std::size_t ke = 0;
-    for (std::size_t c = 0; c < series.columns().size(); ++c) {
-      if (series.columns()[c].name == "kinetic_energy") ke = c;
-    }
-    json_["validation"] = to_json(measure_column_collapse(scene_, particles_, region, series, ke));
+    json_["validation"] = to_json(
+        measure_column_collapse(scene_, particles_, region, series.column("kinetic_energy")));
     return;
   }
   if (scene_.validation_kind == "earth_pressure") {

@@ -21,6 +21,13 @@ std::vector<double> TimeSeries::column(std::size_t c) const {
   return out;
 }
 
+std::vector<double> TimeSeries::column(const std::string& name) const {
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    if (columns_[c].name == name) return column(c);
+  }
+  return {};
+}
+
 void TimeSeries::write_csv(const std::filesystem::path& path) const {
   std::string text;
   for (std::size_t c = 0; c < columns_.size(); ++c) {

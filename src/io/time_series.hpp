@@ -19,6 +19,8 @@ class TimeSeries {
   std::size_t rows() const { return rows_.size(); }
   const std::vector<double>& row(std::size_t k) const { return rows_[k]; }
   std::vector<double> column(std::size_t c) const;
+  // The column of that name; empty when the series has none.
+  std::vector<double> column(const std::string& name) const;
 
   void write_csv(const std::filesystem::path& path) const;
   // One 1-D double dataset per column under /series, each with a "unit" attribute.

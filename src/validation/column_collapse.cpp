@@ -48,8 +48,8 @@ double failure_angle(const ParticleSet& p, int region, double dx, double height)
 }  // namespace
 
 ColumnCollapseFigures measure_column_collapse(const Scene& scene, const ParticleSet& p,
-                                              int region_index, const TimeSeries& series,
-                                              std::size_t ke_column) {
+                                              int region_index,
+                                              const std::vector<double>& ke) {
   const RegionSpec& region = scene.regions[region_index];
   const double dx = scene.dx;
   Vec2 lo = region.polygon.front(), hi = lo;
@@ -81,7 +81,6 @@ ColumnCollapseFigures measure_column_collapse(const Scene& scene, const Particle
   const MaterialSpec& m = scene.materials[region.material];
   f.rankine_angle_deg = 45.0 + 0.5 * m.friction_angle;
   f.failure_angle_deg = failure_angle(p, region_index, dx, f.initial_height);
-  const auto ke = series.column(ke_column);
   for (double e : ke) f.kinetic_energy_peak = std::max(f.kinetic_energy_peak, e);
   f.kinetic_energy_final = ke.empty() ? 0.0 : ke.back();
   return f;

@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/particles.hpp"
-#include "io/time_series.hpp"
 #include "scene/scene.hpp"
 
 namespace sphwall {
@@ -30,10 +29,10 @@ struct ColumnCollapseFigures {
   double kinetic_energy_final = 0.0;
 };
 
-// `ke_column` is the index of kinetic_energy in `series`.
+// `kinetic_energy`: the run's kinetic-energy series.
 ColumnCollapseFigures measure_column_collapse(const Scene& scene, const ParticleSet& particles,
-                                              int region_index, const TimeSeries& series,
-                                              std::size_t ke_column);
+                                              int region_index,
+                                              const std::vector<double>& kinetic_energy);
 
 nlohmann::json to_json(const ColumnCollapseFigures& f);
 

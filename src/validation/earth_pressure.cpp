@@ -5,15 +5,6 @@
 
 namespace sphwall {
 
-namespace {
-std::vector<double> column(const TimeSeries& s, const std::string& name) {
-  for (std::size_t c = 0; c < s.columns().size(); ++c) {
-    if (s.columns()[c].name == name) return s.column(c);
-  }
-  return {};
-}
-}  // namespace
-
 EarthPressureFigures measure_earth_pressure(const Scene& scene, int region_index,
                                             const TimeSeries& series) {
   EarthPressureFigures f;
@@ -31,10 +22,10 @@ EarthPressureFigures measure_earth_pressure(const Scene& scene, int region_index
   if (scene.walls.empty()) return f;
 
   const double release = scene.walls.front().release_time;
-  const auto t = column(series, "t");
-  const auto thrust = column(series, "thrust_x");
-  const auto height = column(series, "thrust_height");
-  const auto dx = column(series, "wall_dx");
+  const auto t = series.column("t");
+  const auto thrust = series.column("thrust_x");
+  const auto height = series.column("thrust_height");
+  const auto dx = series.column("wall_dx");
   double rest_sum = 0.0, rest_height = 0.0, active_sum = 0.0;
   std::size_t rest_n = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
