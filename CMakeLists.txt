@@ -30,6 +30,7 @@ add_custom_target(sphwall_version
 set(SPHWALL_WARNING_EXCEPTIONS -Wno-maybe-uninitialized)
 
 add_subdirectory(src)
+add_subdirectory(render)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -57,9 +57,11 @@ add_executable(sphwall
   app/progress.cpp
   app/run_command.cpp
   app/run_summary.cpp
+  ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp  # GL loader shims: must live in the executable
 )
 add_dependencies(sphwall sphwall_version)
 target_include_directories(sphwall PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(sphwall PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
-target_link_libraries(sphwall PRIVATE sphwall_solver CLI11::CLI11)
-set_target_properties(sphwall PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(sphwall PRIVATE sphwall_solver sphwall_render CLI11::CLI11)
+set_target_properties(sphwall PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                         ENABLE_EXPORTS ON)  # gl_shims.cpp's symbols win

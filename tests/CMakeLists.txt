@@ -32,3 +32,4 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # Solver runs use one thread each so that ctest's parallel jobs do not oversubscribe the cores.
 gtest_discover_tests(command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS command
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+add_subdirectory(render)

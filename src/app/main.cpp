@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "app/run_command.hpp"
+#include "render/render_command.hpp"
 #include "version.hpp"
 
 int main(int argc, char** argv) {
@@ -29,6 +30,11 @@ int main(int argc, char** argv) {
   check_cmd->add_option("scene", check_scene, "scene file (TOML)")->required();
   check_cmd->add_option("--set", check_overrides, "override a scene value: --set key=value");
 
+  render::RenderOptions render;
+  auto* render_cmd = app.add_subcommand("render", "draw frames and plots of a run's output folder");
+  render_cmd->add_option("output", render.output, "the run's output folder")->required();
+  render_cmd->add_option("--size", render.size, "frame size WxH in pixels (default 1600x900)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -38,6 +44,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check_scene, check_overrides);
+    if (*render_cmd) return render::render_command(render);
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
     return kInternalError;

@@ -1,0 +1,51 @@
+# The offscreen renderer: figures (frames and plots) of a run drawn from its output folder
+# alone (particles.pvd and its VTU frames, series.csv, summary.json), through VTK into an
+# OSMesa context, so that no display is needed.
+#
+# The top-level find_package(VTK) already defined every VTK target, but not the packages its
+# rendering modules link to (X11, GLEW, OpenGL, FreeType, ...). Found here, they must be global
+# for those top-level targets to see them.
+set(CMAKE_FIND_PACKAGE_TARGETS_GLOBAL ON)
+set(SPHWALL_RENDER_VTK_MODULES
+  ChartsCore CommonCore CommonDataModel CommonTransforms FiltersCore FiltersGeneral
+  FiltersSources IOImage IOXML InteractionStyle RenderingAnnotation RenderingContext2D
+  RenderingContextOpenGL2 RenderingCore RenderingFreeType RenderingOpenGL2 ViewsContext2D)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${SPHWALL_RENDER_VTK_MODULES})
+list(TRANSFORM SPHWALL_RENDER_VTK_MODULES PREPEND "VTK::")
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_library(sphwall_render STATIC
+  chart_plotter.cpp
+  colour_map.cpp
+  frame_progress.cpp
+  frame_renderer.cpp
+  image_size.cpp
+  nice_numbers.cpp
+  offscreen_canvas.cpp
+  osmesa_context.cpp
+  particle_frame.cpp
+  plot_catalogue.cpp
+  pvd_collection.cpp
+  render_command.cpp
+  run_info.cpp
+  scale_bar.cpp
+  scene_framing.cpp
+  series_plots.cpp
+  series_table.cpp
+  speed_scale.cpp
+  velocity_arrows.cpp
+)
+# Headers are included as "render/...".
+target_include_directories(sphwall_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(sphwall_render PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
+# OSMesa comes before VTK so that the core gl* symbols resolve to OSMesa's.
+target_link_libraries(sphwall_render
+  PUBLIC PkgConfig::OSMESA ${SPHWALL_RENDER_VTK_MODULES} ${CMAKE_DL_LIBS}
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+# Registers VTK's OpenGL, FreeType, context and interaction implementations with its object
+# factories (vtkContextView makes an interactor: unused, but created).
+vtk_module_autoinit(TARGETS sphwall_render MODULES ${SPHWALL_RENDER_VTK_MODULES})
+
+# gl_shims.cpp is not part of the library: it is compiled into the executable itself
+# (src/CMakeLists.txt), which exports its symbols (ENABLE_EXPORTS).

@@ -1,0 +1,105 @@
+#include "render/chart_plotter.hpp"
+
+#include <vtkAxis.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/nice_numbers.hpp"
+
+namespace sphwall::render {
+
+namespace {
+constexpr unsigned char kLineColour[4] = {31, 84, 166, 255};  // dark blue
+constexpr float kLineWidth = 3.0f;
+constexpr double kTicks = 6.0;  // about as many intervals on an axis
+
+void style_axis(vtkAxis* axis, const std::string& title, int font_size) {
+  axis->SetTitle(title);
+  axis->GetTitleProperties()->SetFontSize(font_size);
+  axis->GetTitleProperties()->BoldOff();
+  axis->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
+  axis->GetLabelProperties()->SetFontSize(static_cast<int>(0.85 * font_size));
+  axis->GetLabelProperties()->SetColor(0.0, 0.0, 0.0);
+  axis->GetGridPen()->SetColor(220, 220, 220);
+}
+
+// About six round ticks (1, 2 or 5 × 10^k apart) over `values`, the axis ending on ticks. A
+// flat series (gravity held at 1 g) gets a range opened around its value.
+void set_round_ticks(vtkAxis* axis, const std::vector<double>& values) {
+  if (values.empty()) return;
+  auto [low, high] = std::minmax_element(values.begin(), values.end());
+  double lo = *low, hi = *high;
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return;  // leave it to VTK
+  if (hi - lo <= 1e-12 * std::max(1.0, std::abs(hi))) {
+    const double half = std::max(1e-9, 0.1 * std::abs(hi));
+    lo -= half;
+    hi += half;
+  }
+  const double step = round_step((hi - lo) / kTicks);
+  lo = step * std::floor(lo / step + 1e-9);
+  hi = step * std::ceil(hi / step - 1e-9);
+  vtkNew<vtkDoubleArray> ticks;
+  for (double t = lo; t <= hi + 0.5 * step; t += step) {
+    ticks->InsertNextValue(std::abs(t) < 1e-9 * step ? 0.0 : t);  // no "-0"
+  }
+  axis->SetBehavior(vtkAxis::FIXED);
+  axis->SetRange(lo, hi);
+  axis->SetCustomTickPositions(ticks);
+  axis->SetNotation(vtkAxis::PRINTF_NOTATION);
+  axis->SetLabelFormat("%g");
+}
+}  // namespace
+
+ChartPlotter::ChartPlotter(ImageSize size)
+    : font_size_(std::max(12, static_cast<int>(std::lround(0.028 * size.height)))),
+      canvas_(size),
+      view_(vtkSmartPointer<vtkContextView>::New()) {
+  view_->SetRenderWindow(canvas_.window());
+  view_->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+}
+
+void ChartPlotter::plot(const LineChart& chart, const std::filesystem::path& png) {
+  vtkNew<vtkDoubleArray> xs;
+  xs->SetName(chart.x_title.c_str());
+  vtkNew<vtkDoubleArray> ys;
+  ys->SetName(chart.y_title.c_str());
+  const std::size_t n = std::min(chart.x.size(), chart.y.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    xs->InsertNextValue(chart.x[i]);
+    ys->InsertNextValue(chart.y[i]);
+  }
+  vtkNew<vtkTable> table;
+  table->AddColumn(xs);
+  table->AddColumn(ys);
+
+  vtkNew<vtkChartXY> xy;
+  xy->SetTitle(chart.title);
+  xy->GetTitleProperties()->SetFontSize(static_cast<int>(1.15 * font_size_));
+  xy->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
+  xy->SetShowLegend(false);
+  vtkPlot* line = xy->AddPlot(vtkChart::LINE);
+  line->SetInputData(table, 0, 1);
+  line->SetColor(kLineColour[0], kLineColour[1], kLineColour[2], kLineColour[3]);
+  line->SetWidth(kLineWidth);
+  style_axis(xy->GetAxis(vtkAxis::BOTTOM), chart.x_title, font_size_);
+  style_axis(xy->GetAxis(vtkAxis::LEFT), chart.y_title, font_size_);
+  set_round_ticks(xy->GetAxis(vtkAxis::BOTTOM), chart.x);
+  set_round_ticks(xy->GetAxis(vtkAxis::LEFT), chart.y);
+
+  // One chart at a time on the scene: the previous plot's chart goes.
+  view_->GetScene()->ClearItems();
+  view_->GetScene()->AddItem(xy);
+  canvas_.save_png(png);
+}
+
+}  // namespace sphwall::render

@@ -1,0 +1,38 @@
+// Line charts (vtkChartXY) drawn without a display and saved as PNG, one after another on the
+// same offscreen canvas.
+#pragma once
+
+#include <vtkContextView.h>
+#include <vtkSmartPointer.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/image_size.hpp"
+#include "render/offscreen_canvas.hpp"
+
+namespace sphwall::render {
+
+struct LineChart {
+  std::string title;
+  std::string x_title;  // axis titles carry the units: "t [s]"
+  std::string y_title;
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+class ChartPlotter {
+ public:
+  explicit ChartPlotter(ImageSize size);
+
+  // Draws `chart` and writes it to `png` atomically.
+  void plot(const LineChart& chart, const std::filesystem::path& png);
+
+ private:
+  int font_size_;
+  OffscreenCanvas canvas_;
+  vtkSmartPointer<vtkContextView> view_;
+};
+
+}  // namespace sphwall::render

@@ -1,0 +1,106 @@
+#include "render/render_command.hpp"
+
+#include <fmt/format.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "render/frame_progress.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/input_error.hpp"
+#include "render/particle_frame.hpp"
+#include "render/pvd_collection.hpp"
+#include "render/run_info.hpp"
+#include "render/scene_framing.hpp"
+#include "render/series_plots.hpp"
+#include "render/series_table.hpp"
+#include "render/speed_scale.hpp"
+
+namespace sphwall::render {
+
+namespace {
+constexpr int kBadInput = 2;
+
+// Without summary.json's dx: the spacing of soil particles filling their bounding box.
+double estimate_spacing(const ParticleFrame& frame) {
+  double b[6];
+  frame.soil->GetBounds(b);
+  const auto n = static_cast<double>(std::max<vtkIdType>(1, frame.soil->GetNumberOfPoints()));
+  const double area = (b[1] - b[0]) * (b[3] - b[2]);
+  return area > 0.0 ? std::sqrt(area / n) : 0.0;
+}
+
+// Everything fixed over the frames: read once from the whole run before any frame is drawn.
+FrameStyle plan_frames(const std::vector<FrameEntry>& frames, const RunInfo& info, ImageSize size) {
+  std::vector<double> peaks;
+  FrameStyle style;
+  style.size = size;
+  style.time_decimals = time_label_decimals(frames);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const ParticleFrame frame = read_particle_frame(frames[k].file, info.wall_body_id);
+    peaks.push_back(robust_peak_speed(frame.soil));
+    if (k == 0) {
+      style.framing = frame_scene(frame.bounds, size, ImageMargins{});
+      style.dx = info.dx.value_or(estimate_spacing(frame));
+    }
+  }
+  style.speed = speed_scale(peaks);
+  return style;
+}
+
+void render_frames(const std::vector<FrameEntry>& frames, const RunInfo& info,
+                   const FrameStyle& style, const std::filesystem::path& folder) {
+  std::filesystem::create_directories(folder);
+  FrameRenderer renderer(style);
+  FrameProgress progress(frames.size(), stderr);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const ParticleFrame frame = read_particle_frame(frames[k].file, info.wall_body_id);
+    renderer.render(frame, frames[k].time, folder / fmt::format("frame_{:06}.png", k));
+    progress.frame_done(k + 1);
+  }
+  const double seconds = progress.elapsed_seconds();
+  fmt::print(stderr, "{} frame{} ({}x{}) in {:.1f} s, {:.2f} s a frame: {}\n", frames.size(),
+             frames.size() == 1 ? "" : "s", style.size.width, style.size.height, seconds,
+             seconds / static_cast<double>(frames.size()), folder.string());
+}
+}  // namespace
+
+int render_command(const RenderOptions& options) {
+  const auto size = parse_image_size(options.size);
+  if (!size) {
+    fmt::print(stderr, "error: --size '{}': give width x height in pixels, e.g. 1600x900\n",
+               options.size);
+    return kBadInput;
+  }
+  try {
+    const std::filesystem::path& out = options.output;
+    if (!std::filesystem::is_directory(out)) {
+      throw InputError(out.string() + " is not a folder");
+    }
+    const std::vector<FrameEntry> frames = read_pvd(out / "particles.pvd");
+    const RunInfo info = read_run_info(out / "summary.json");
+    if (frames.empty()) {
+      fmt::print(stderr, "{}: no frames listed\n", (out / "particles.pvd").string());
+    } else {
+      render_frames(frames, info, plan_frames(frames, info, *size), out / "frames");
+    }
+
+    const auto csv = out / "series.csv";
+    if (!std::filesystem::is_regular_file(csv)) {
+      fmt::print(stderr, "{}: not found, no plots\n", csv.string());
+      return 0;
+    }
+    const auto plots = write_series_plots(SeriesTable::read_csv(csv), out / "plots");
+    fmt::print(stderr, "{} plot{}: {}\n", plots.size(), plots.size() == 1 ? "" : "s",
+               (out / "plots").string());
+  } catch (const InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  }
+  return 0;
+}
+
+}  // namespace sphwall::render

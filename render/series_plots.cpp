@@ -1,0 +1,40 @@
+#include "render/series_plots.hpp"
+
+#include "render/chart_plotter.hpp"
+#include "render/input_error.hpp"
+#include "render/plot_catalogue.hpp"
+
+namespace sphwall::render {
+
+std::vector<std::filesystem::path> write_series_plots(const SeriesTable& series,
+                                                      const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> written;
+  const SeriesColumn* time = series.find("t");
+  if (!time || series.rows() == 0) return written;
+
+  std::vector<PlotSpec> present;
+  for (const auto& spec : plot_catalogue()) {
+    const SeriesColumn* column = series.find(spec.column);
+    if (!column) continue;
+    if (column->unit != spec.column_unit) {
+      throw InputError("series.csv column '" + spec.column + "' is in '" + column->unit +
+                       "', expected '" + spec.column_unit + "'");
+    }
+    present.push_back(spec);
+  }
+  if (present.empty()) return written;
+
+  std::filesystem::create_directories(folder);
+  ChartPlotter plotter(kPlotSize);
+  for (const PlotSpec& spec : present) {
+    LineChart chart{spec.title, "t [s]", spec.axis_title, time->values, {}};
+    for (const double value : series.find(spec.column)->values) {
+      chart.y.push_back(spec.factor * value);
+    }
+    written.push_back(folder / spec.file);
+    plotter.plot(chart, written.back());
+  }
+  return written;
+}
+
+}  // namespace sphwall::render

@@ -1,0 +1,21 @@
+// Writes the catalogue's time-series plots of a run (plot_catalogue.hpp) into a folder.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "render/image_size.hpp"
+#include "render/series_table.hpp"
+
+namespace sphwall::render {
+
+// The size of every plot image, whatever the frames' size.
+inline constexpr ImageSize kPlotSize{1200, 750};
+
+// One PNG per catalogue plot whose column the series has (runs without a wall get no wall
+// plots); returns the files written. Throws InputError when a column's unit is not the one
+// the catalogue converts from.
+std::vector<std::filesystem::path> write_series_plots(const SeriesTable& series,
+                                                      const std::filesystem::path& folder);
+
+}  // namespace sphwall::render

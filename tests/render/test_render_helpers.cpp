@@ -1,0 +1,101 @@
+// The renderer's pure pieces: sizes from the command line, round numbers for scales and ticks,
+// time-label decimals, and what it reads from a run folder (frames, wall, series).
+#include <gtest/gtest.h>
+
+#include "render/image_size.hpp"
+#include "render/nice_numbers.hpp"
+#include "render/pvd_collection.hpp"
+#include "render/run_info.hpp"
+#include "render/scene_framing.hpp"
+#include "render/series_table.hpp"
+#include "render/speed_scale.hpp"
+#include "render_test_support.hpp"
+
+namespace sphwall::render {
+namespace {
+
+TEST(RenderHelpers, ParsesImageSizes) {
+  const auto size = parse_image_size("400x225");
+  ASSERT_TRUE(size);
+  EXPECT_EQ(size->width, 400);
+  EXPECT_EQ(size->height, 225);
+  EXPECT_FALSE(parse_image_size("400"));
+  EXPECT_FALSE(parse_image_size("400x"));
+  EXPECT_FALSE(parse_image_size("x225"));
+  EXPECT_FALSE(parse_image_size("400x225px"));
+  EXPECT_FALSE(parse_image_size("4x225"));  // too small to draw anything
+  EXPECT_FALSE(parse_image_size("-400x225"));
+}
+
+TEST(RenderHelpers, RoundsNumbersForScales) {
+  EXPECT_DOUBLE_EQ(round_number_below(4.7), 2.0);
+  EXPECT_DOUBLE_EQ(round_number_below(5.0), 5.0);
+  EXPECT_DOUBLE_EQ(round_number_below(0.13), 0.1);
+  EXPECT_DOUBLE_EQ(round_number_above(0.064), 0.1);
+  EXPECT_DOUBLE_EQ(round_number_above(0.2), 0.2);
+  EXPECT_DOUBLE_EQ(round_number_above(0.74), 1.0);
+  EXPECT_DOUBLE_EQ(round_step(0.0875), 0.1);
+  EXPECT_DOUBLE_EQ(round_step(0.3), 0.2);
+  EXPECT_DOUBLE_EQ(round_step(40.0), 50.0);
+}
+
+TEST(RenderHelpers, SpeedScaleEndsOnARoundTick) {
+  const SpeedScale s = speed_scale({0.0, 0.35, 0.2});
+  EXPECT_DOUBLE_EQ(s.tick, 0.1);
+  EXPECT_DOUBLE_EQ(s.top, 0.4);
+  // A run at rest still gets a scale.
+  EXPECT_GT(speed_scale({0.0}).top, 0.0);
+  // Arrows: a frame's own peak, but not below a tenth of the run's top.
+  EXPECT_DOUBLE_EQ(arrow_reference_speed(0.064, {0.5, 0.1}), 0.1);
+  EXPECT_DOUBLE_EQ(arrow_reference_speed(0.001, {0.5, 0.1}), 0.05);
+}
+
+TEST(RenderHelpers, TimeLabelsTellFramesApart) {
+  EXPECT_EQ(time_label_decimals({{0.0, {}}, {0.1, {}}}), 2);
+  EXPECT_EQ(time_label_decimals({{0.0, {}}, {0.02, {}}}), 2);
+  EXPECT_EQ(time_label_decimals({{0.0, {}}, {0.005, {}}, {0.01, {}}}), 3);
+  EXPECT_EQ(time_label_decimals({{0.0, {}}}), 2);
+}
+
+TEST(RenderHelpers, FramingKeepsTheBoundsInsideTheFreeArea) {
+  const double bounds[6] = {0.0, 10.0, 0.0, 2.0, 0.0, 0.0};
+  const ImageSize image{1600, 900};
+  const ImageMargins margins;
+  const SceneFraming f = frame_scene(bounds, image, margins);
+  EXPECT_GE(f.scene_left_px, margins.left * image.width - 1e-9);
+  EXPECT_LE(f.scene_right_px, (1.0 - margins.right) * image.width + 1e-9);
+  EXPECT_GE(f.scene_bottom_px, margins.bottom * image.height - 1e-9);
+  EXPECT_LE(f.scene_top_px, (1.0 - margins.top) * image.height + 1e-9);
+  // The bounds' left end, one margin inside, is drawn at scene_left_px.
+  double world[2];
+  pixel_to_world(f, image, f.scene_left_px, 0.5 * (f.scene_bottom_px + f.scene_top_px), world);
+  EXPECT_NEAR(world[0], -0.03 * 10.0, 1e-9);
+  EXPECT_NEAR(world[1], 1.0, 1e-9);
+}
+
+TEST(RenderHelpers, ReadsTheFixtureRun) {
+  const auto run = testing::render_fixture("wall_run");
+  const auto frames = read_pvd(run / "particles.pvd");
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_DOUBLE_EQ(frames[0].time, 0.0);
+  EXPECT_NEAR(frames[1].time, 0.6, 1e-9);
+  EXPECT_TRUE(std::filesystem::exists(frames[1].file));
+
+  // bodies: backfill, back, ground, retaining; the wall is "retaining".
+  const RunInfo info = read_run_info(run / "summary.json");
+  ASSERT_TRUE(info.wall_body_id);
+  EXPECT_EQ(*info.wall_body_id, 3);
+  ASSERT_TRUE(info.dx);
+  EXPECT_DOUBLE_EQ(*info.dx, 0.1);
+  EXPECT_FALSE(read_run_info(run / "no_such_summary.json").wall_body_id);
+
+  const SeriesTable series = SeriesTable::read_csv(run / "series.csv");
+  ASSERT_TRUE(series.find("wall_dx"));
+  EXPECT_EQ(series.find("wall_dx")->unit, "m");
+  EXPECT_EQ(series.find("gravity")->unit, "m/s^2");
+  EXPECT_EQ(series.find("t")->values.size(), series.rows());
+  EXPECT_FALSE(series.find("no_such_column"));
+}
+
+}  // namespace
+}  // namespace sphwall::render
