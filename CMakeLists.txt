@@ -31,6 +31,10 @@ set(SPHWALL_WARNING_EXCEPTIONS -Wno-maybe-uninitialized)
 
 add_subdirectory(src)
 add_subdirectory(render)
+option(SPHWALL_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+if(SPHWALL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

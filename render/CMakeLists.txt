@@ -1,6 +1,7 @@
-# The offscreen renderer: figures (frames and plots) of a run drawn from its output folder
-# alone (particles.pvd and its VTU frames, series.csv, summary.json), through VTK into an
-# OSMesa context, so that no display is needed.
+# The offscreen renderer: figures (frames, key frames and their panel, the movie, plots) of a
+# run drawn from its output folder alone (particles.pvd and its VTU frames, series.csv,
+# summary.json), through VTK into an OSMesa context, so that no display is needed; and the
+# comparison of a run's key frames with baseline images.
 #
 # The top-level find_package(VTK) already defined every VTK target, but not the packages its
 # rendering modules link to (X11, GLEW, OpenGL, FreeType, ...). Found here, they must be global
@@ -8,7 +9,7 @@
 set(CMAKE_FIND_PACKAGE_TARGETS_GLOBAL ON)
 set(SPHWALL_RENDER_VTK_MODULES
   ChartsCore CommonCore CommonDataModel CommonTransforms FiltersCore FiltersGeneral
-  FiltersSources IOImage IOXML InteractionStyle RenderingAnnotation RenderingContext2D
+  FiltersSources IOImage IOMovie IOOggTheora IOXML ImagingCore InteractionStyle RenderingAnnotation RenderingContext2D
   RenderingContextOpenGL2 RenderingCore RenderingFreeType RenderingOpenGL2 ViewsContext2D)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${SPHWALL_RENDER_VTK_MODULES})
 list(TRANSFORM SPHWALL_RENDER_VTK_MODULES PREPEND "VTK::")
@@ -16,16 +17,25 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(sphwall_render STATIC
+  animation.cpp
   chart_plotter.cpp
   colour_map.cpp
+  compare_command.cpp
   frame_progress.cpp
   frame_renderer.cpp
+  image_canvas.cpp
+  image_comparison.cpp
   image_size.cpp
+  key_frame_output.cpp
+  key_frames.cpp
+  key_panel.cpp
   nice_numbers.cpp
   offscreen_canvas.cpp
   osmesa_context.cpp
+  partial_file.cpp
   particle_frame.cpp
   plot_catalogue.cpp
+  png_file.cpp
   pvd_collection.cpp
   render_command.cpp
   run_info.cpp

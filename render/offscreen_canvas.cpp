@@ -1,12 +1,9 @@
 #include "render/offscreen_canvas.hpp"
 
-#include <unistd.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkWindowToImageFilter.h>
 
-#include <stdexcept>
-#include <string>
+#include "render/png_file.hpp"
 
 namespace sphwall::render {
 
@@ -30,19 +27,7 @@ void OffscreenCanvas::save_png(const std::filesystem::path& png) {
   capture->SetInput(window_);
   capture->ReadFrontBufferOff();  // the buffer just drawn, before any swap
   capture->Update();
-
-  std::filesystem::path partial = png;
-  partial += ".tmp-" + std::to_string(::getpid());
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(partial.c_str());
-  writer->SetInputConnection(capture->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0 || !std::filesystem::is_regular_file(partial)) {
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);
-    throw std::runtime_error("cannot write " + png.string());
-  }
-  std::filesystem::rename(partial, png);
+  write_png(capture->GetOutputPort(), png);
 }
 
 }  // namespace sphwall::render

@@ -4,13 +4,18 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
+#include "render/animation.hpp"
 #include "render/frame_progress.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/input_error.hpp"
+#include "render/key_frame_output.hpp"
+#include "render/key_frames.hpp"
 #include "render/particle_frame.hpp"
 #include "render/pvd_collection.hpp"
 #include "render/run_info.hpp"
@@ -51,20 +56,38 @@ FrameStyle plan_frames(const std::vector<FrameEntry>& frames, const RunInfo& inf
   return style;
 }
 
-void render_frames(const std::vector<FrameEntry>& frames, const RunInfo& info,
-                   const FrameStyle& style, const std::filesystem::path& folder) {
+// Returns the figures written, one per frame.
+std::vector<std::filesystem::path> render_frames(const std::vector<FrameEntry>& frames,
+                                                 const RunInfo& info, const FrameStyle& style,
+                                                 const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
   FrameRenderer renderer(style);
   FrameProgress progress(frames.size(), stderr);
+  std::vector<std::filesystem::path> pngs;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const ParticleFrame frame = read_particle_frame(frames[k].file, info.wall_body_id);
-    renderer.render(frame, frames[k].time, folder / fmt::format("frame_{:06}.png", k));
+    pngs.push_back(folder / fmt::format("frame_{:06}.png", k));
+    renderer.render(frame, frames[k].time, pngs.back());
     progress.frame_done(k + 1);
   }
   const double seconds = progress.elapsed_seconds();
   fmt::print(stderr, "{} frame{} ({}x{}) in {:.1f} s, {:.2f} s a frame: {}\n", frames.size(),
              frames.size() == 1 ? "" : "s", style.size.width, style.size.height, seconds,
              seconds / static_cast<double>(frames.size()), folder.string());
+  return pngs;
+}
+
+// Every frame at a rate from the frames' mean interval (animation.hpp).
+void write_run_animation(const std::vector<FrameEntry>& frames,
+                         const std::vector<std::filesystem::path>& pngs,
+                         const std::filesystem::path& ogv) {
+  const double span = frames.back().time - frames.front().time;
+  const double interval = frames.size() > 1 ? span / static_cast<double>(frames.size() - 1) : 0.0;
+  const int rate = animation_frame_rate(frames.size(), interval);
+  write_animation(pngs, rate, ogv);
+  fmt::print(stderr, "animation, {} frame{} at {} a second ({:.1f} s): {}\n", pngs.size(),
+             pngs.size() == 1 ? "" : "s", rate, static_cast<double>(pngs.size()) / rate,
+             ogv.string());
 }
 }  // namespace
 
@@ -74,6 +97,16 @@ int render_command(const RenderOptions& options) {
     fmt::print(stderr, "error: --size '{}': give width x height in pixels, e.g. 1600x900\n",
                options.size);
     return kBadInput;
+  }
+  std::optional<std::array<double, kKeyFrameCount>> key_times;
+  if (!options.key_frames.empty()) {
+    key_times = parse_key_frame_times(options.key_frames);
+    if (!key_times) {
+      fmt::print(stderr,
+                 "error: --key-frames '{}': give four times in seconds, e.g. 0,0.2,0.7,0.84\n",
+                 options.key_frames);
+      return kBadInput;
+    }
   }
   try {
     const std::filesystem::path& out = options.output;
@@ -85,7 +118,11 @@ int render_command(const RenderOptions& options) {
     if (frames.empty()) {
       fmt::print(stderr, "{}: no frames listed\n", (out / "particles.pvd").string());
     } else {
-      render_frames(frames, info, plan_frames(frames, info, *size), out / "frames");
+      const FrameStyle style = plan_frames(frames, info, *size);
+      const auto pngs = render_frames(frames, info, style, out / "frames");
+      write_key_frames(choose_key_frames(frames, key_times), pngs, style.time_decimals,
+                       out / "frames");
+      write_run_animation(frames, pngs, out / "animation.ogv");
     }
 
     const auto csv = out / "series.csv";

@@ -1,7 +1,7 @@
 // The paper's trends on the reconstructed cases of cases/paper/ (Yang et al. 2024, physics.md
-// §9), run at dx = 0.5 m (about 500 soil particles) to keep the suite short: at 1 g the wall
-// does not translate; ramped to 3 g it translates and comes to rest; its displacement grows as
-// the base friction drops; with sliding prevented its tilt grows as its base narrows.
+// §9), run as the files stand (dx = 0.25 m, 2,300 soil particles): at 1 g the wall does not
+// translate; ramped to 3 g it translates and comes to rest; its displacement grows as the base
+// friction drops; with sliding prevented its tilt grows as its base narrows.
 #include <gtest/gtest.h>
 
 #include "run_command.hpp"
@@ -14,7 +14,7 @@ nlohmann::json run_paper_case(const std::string& name) {
   const auto file = testing::source_dir() / "cases" / "paper" / (name + ".toml");
   const auto out = testing::scratch_dir("paper/" + name);
   const auto result =
-      testing::run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet --set sph.dx=0.5");
+      testing::run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   return testing::read_summary(out);
 }

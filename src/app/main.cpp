@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "app/run_command.hpp"
+#include "render/compare_command.hpp"
 #include "render/render_command.hpp"
 #include "version.hpp"
 
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   run_cmd->add_flag("--overwrite", run.overwrite, "replace a run already in the output folder");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
+  bool report = false;
+  run_cmd->add_flag("--report", report, "render the run's figures when it ends (as sphwall render)");
 
   std::filesystem::path check_scene;
   std::vector<std::string> check_overrides;
@@ -31,9 +34,23 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", check_overrides, "override a scene value: --set key=value");
 
   render::RenderOptions render;
-  auto* render_cmd = app.add_subcommand("render", "draw frames and plots of a run's output folder");
+  auto* render_cmd = app.add_subcommand(
+      "render", "draw frames, key frames, a movie and plots of a run's output folder");
   render_cmd->add_option("output", render.output, "the run's output folder")->required();
   render_cmd->add_option("--size", render.size, "frame size WxH in pixels (default 1600x900)");
+  render_cmd->add_option("--key-frames", render.key_frames,
+                         "four times (s) of the key frames, e.g. 0,0.2,0.7,0.84 (default: spread "
+                         "evenly)");
+
+  render::CompareOptions compare;
+  auto* compare_cmd =
+      app.add_subcommand("compare", "compare a rendered run's key frames with baseline images");
+  compare_cmd->add_option("output", compare.output, "the rendered run's output folder")->required();
+  compare_cmd->add_option("baseline", compare.baseline, "folder of baseline key_*.png")->required();
+  compare_cmd
+      ->add_option("--threshold", compare.threshold,
+                   "largest thresholded error of vtkImageDifference (default 0.05)")
+      ->check(CLI::NonNegativeNumber);
 
   try {
     app.parse(argc, argv);
@@ -42,9 +59,18 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
   try {
-    if (*run_cmd) return run_command(run);
+    if (*run_cmd) {
+      const int code = run_command(run);
+      // A run that failed numerically still has frames worth seeing up to the failure.
+      if (!report || (code != kOk && code != kNumericalFailure)) return code;
+      render::RenderOptions figures;
+      figures.output = run.output;
+      const int rendered = render::render_command(figures);
+      return code != kOk ? code : rendered;
+    }
     if (*check_cmd) return check_command(check_scene, check_overrides);
     if (*render_cmd) return render::render_command(render);
+    if (*compare_cmd) return render::compare_command(compare);
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
     return kInternalError;

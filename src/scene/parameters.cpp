@@ -87,8 +87,8 @@ ParameterTable::ParameterTable() {
               "simulated time between particle frames (VTU)"),
         0.0, 1e5, true);
   range(b.add("time.series_interval", T::Real, "s", "0.001",
-              "simulated time between rows of the time series"),
-        0.0, 1e5, true);
+              "simulated time between rows of the time series; 0: every step"),
+        0.0, 1e5);
   range(b.add("time.cfl", T::Real, "-", "0.1", "Courant number C in dt = C h / (c + |v|max)"),
         0.0, 0.5, true);
 

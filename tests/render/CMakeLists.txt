@@ -1,6 +1,7 @@
 # Tests of the offscreen renderer (label "render"): frames against committed baseline images,
-# rendering with no display, the plots of a run with and without a wall, and the renderer's
-# pure helpers. The command tests run `sphwall render` on a copy of fixtures/wall_run, a tiny
+# rendering with no display, the plots of a run with and without a wall, key frames, their
+# panel and the movie, `sphwall compare`, a tiny solver run rendered end to end against a
+# baseline (baselines/tiny_block/), and the renderer's pure helpers. The command tests run `sphwall render` on a copy of fixtures/wall_run, a tiny
 # run (200 soil particles, two frames) of cases/verification/wall_earth_pressure.toml made with
 #   sphwall run cases/verification/wall_earth_pressure.toml -o OUT --set sph.dx=0.1
 #     --set time.end=0.6 --set time.output_interval=0.6 --set time.series_interval=0.01
@@ -9,8 +10,11 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage Imag
 
 add_executable(render_tests
   test_render_baseline.cpp
+  test_render_compare.cpp
+  test_render_end_to_end.cpp
   test_render_headless.cpp
   test_render_helpers.cpp
+  test_render_key_frames.cpp
   test_render_plots.cpp
 )
 # The shared helpers: this folder's and the command tests' (run_command.hpp).
@@ -23,4 +27,6 @@ target_compile_definitions(render_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS}
   SPHWALL_RENDER_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 add_dependencies(render_tests sphwall)
 
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+# The end-to-end test runs the solver: one thread, as the command tests do.
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render
+                     ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -1,5 +1,5 @@
-// What the renderer's tests share: a fresh copy of the fixture run to render into, and PNG
-// images read back for checks.
+// What the renderer's tests share: a fresh copy of the fixture run to render into, PNG images
+// read back for checks, and the switch that rewrites baseline images.
 #pragma once
 
 #include <vtkImageData.h>
@@ -7,6 +7,7 @@
 #include <vtkPNGReader.h>
 #include <vtkSmartPointer.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -19,6 +20,15 @@ inline std::filesystem::path render_fixture(const std::string& name) {
 }
 
 inline std::filesystem::path render_baselines() { return SPHWALL_RENDER_BASELINES; }
+
+// After an intended change of the figures, SPHWALL_REGENERATE_BASELINES=1 makes the baseline
+// tests rewrite their baselines from the images rendered instead of comparing.
+inline constexpr const char* kRegenerateVariable = "SPHWALL_REGENERATE_BASELINES";
+
+inline bool regenerating_baselines() {
+  const char* value = std::getenv(kRegenerateVariable);
+  return value && std::string(value) == "1";
+}
 
 // A copy of fixtures/`fixture` in a fresh scratch folder `name`: rendering writes into the run
 // folder, and the committed fixture stays untouched.

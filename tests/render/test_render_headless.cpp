@@ -22,6 +22,7 @@ TEST(RenderHeadless, WritesNonBlankFramesWithoutDisplay) {
   for (const auto& entry : fs::directory_iterator(run / "frames")) {
     const fs::path png = entry.path();
     ASSERT_EQ(png.extension(), ".png") << "left behind: " << png;
+    if (!png.filename().string().starts_with("frame_")) continue;  // key frames and their panel
     const auto image = testing::read_png(png);
     ASSERT_TRUE(image) << png << " is not a PNG";
     int dims[3];

@@ -1,0 +1,34 @@
+#include "render/key_frame_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <string>
+
+#include "render/key_panel.hpp"
+#include "render/partial_file.hpp"
+
+namespace sphwall::render {
+
+void write_key_frames(const std::array<KeyFrame, kKeyFrameCount>& keys,
+                      const std::vector<std::filesystem::path>& pngs, int time_decimals,
+                      const std::filesystem::path& folder) {
+  std::array<PanelTile, kKeyFrameCount> tiles;
+  std::string chosen;
+  for (std::size_t k = 0; k < kKeyFrameCount; ++k) {
+    const KeyFrame& key = keys[k];
+    const auto png = folder / fmt::format("key_{}.png", key.letter);
+    copy_file_atomically(pngs.at(key.index), png);
+    const std::string time = fmt::format("t = {:.{}f} s", key.time, time_decimals);
+    tiles[k] = {png, fmt::format("({})  {}", key.letter, time)};
+    chosen += fmt::format("{}({}) {}", k == 0 ? "" : ", ", key.letter, time);
+    if (key.requested && key.requested != key.time) {
+      chosen += fmt::format(" (asked {:g} s)", *key.requested);
+    }
+  }
+  const auto panel = folder / "key_panel.png";
+  write_key_panel(tiles, panel);
+  fmt::print(stderr, "key frames {}: {}\n", chosen, panel.string());
+}
+
+}  // namespace sphwall::render
