@@ -7,6 +7,7 @@
 #include <vtkNew.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
+#include <vtkPlotPoints.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
@@ -86,15 +87,37 @@ void ChartPlotter::plot(const LineChart& chart, const std::filesystem::path& png
   xy->SetTitle(chart.title);
   xy->GetTitleProperties()->SetFontSize(static_cast<int>(1.15 * font_size_));
   xy->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
-  xy->SetShowLegend(false);
+  xy->SetShowLegend(!chart.reference.empty());
   vtkPlot* line = xy->AddPlot(vtkChart::LINE);
   line->SetInputData(table, 0, 1);
   line->SetColor(kLineColour[0], kLineColour[1], kLineColour[2], kLineColour[3]);
   line->SetWidth(kLineWidth);
+  line->SetLabel("simulated");
+  std::vector<double> all_x = chart.x, all_y = chart.y;
+  vtkNew<vtkTable> markers;
+  if (!chart.reference.empty()) {
+    vtkNew<vtkDoubleArray> rx, ry;
+    rx->SetName("reference x");
+    ry->SetName(chart.reference_label.c_str());
+    for (const auto& [px, py] : chart.reference) {
+      rx->InsertNextValue(px);
+      ry->InsertNextValue(py);
+      all_x.push_back(px);
+      all_y.push_back(py);
+    }
+    markers->AddColumn(rx);
+    markers->AddColumn(ry);
+    auto* points = vtkPlotPoints::SafeDownCast(xy->AddPlot(vtkChart::POINTS));
+    points->SetInputData(markers, 0, 1);
+    points->SetColor(200, 30, 30, 255);
+    points->SetMarkerStyle(vtkPlotPoints::DIAMOND);
+    points->SetMarkerSize(4.0f * kLineWidth);
+    points->SetLabel(chart.reference_label);
+  }
   style_axis(xy->GetAxis(vtkAxis::BOTTOM), chart.x_title, font_size_);
   style_axis(xy->GetAxis(vtkAxis::LEFT), chart.y_title, font_size_);
-  set_round_ticks(xy->GetAxis(vtkAxis::BOTTOM), chart.x);
-  set_round_ticks(xy->GetAxis(vtkAxis::LEFT), chart.y);
+  set_round_ticks(xy->GetAxis(vtkAxis::BOTTOM), all_x);
+  set_round_ticks(xy->GetAxis(vtkAxis::LEFT), all_y);
 
   // One chart at a time on the scene: the previous plot's chart goes.
   view_->GetScene()->ClearItems();

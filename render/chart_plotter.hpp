@@ -20,6 +20,9 @@ struct LineChart {
   std::string y_title;
   std::vector<double> x;
   std::vector<double> y;
+  // Reference values (e.g. a published result) drawn as markers beside the line.
+  std::vector<std::pair<double, double>> reference;
+  std::string reference_label;
 };
 
 class ChartPlotter {

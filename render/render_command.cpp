@@ -130,7 +130,7 @@ int render_command(const RenderOptions& options) {
       fmt::print(stderr, "{}: not found, no plots\n", csv.string());
       return 0;
     }
-    const auto plots = write_series_plots(SeriesTable::read_csv(csv), out / "plots");
+    const auto plots = write_series_plots(SeriesTable::read_csv(csv), info, out / "plots");
     fmt::print(stderr, "{} plot{}: {}\n", plots.size(), plots.size() == 1 ? "" : "s",
                (out / "plots").string());
   } catch (const InputError& e) {

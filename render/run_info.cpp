@@ -15,6 +15,14 @@ RunInfo read_run_info(const std::filesystem::path& summary_json) {
   if (summary.contains("dx") && summary["dx"].is_number()) {
     info.dx = summary["dx"].get<double>();
   }
+  if (const auto c = summary.find("paper_comparison"); c != summary.end() && c->is_object()) {
+    if (c->contains("paper_displacement_mm") && (*c)["paper_displacement_mm"].is_number()) {
+      info.paper_displacement_mm = (*c)["paper_displacement_mm"].get<double>();
+    }
+    if (c->contains("paper_tilt_deg") && (*c)["paper_tilt_deg"].is_number()) {
+      info.paper_tilt_deg = (*c)["paper_tilt_deg"].get<double>();
+    }
+  }
   const auto wall = summary.find("wall");
   const auto bodies = summary.find("bodies");
   if (wall == summary.end() || !wall->is_object() || !wall->contains("name") ||

@@ -10,6 +10,9 @@ namespace sphwall::render {
 struct RunInfo {
   std::optional<double> dx;         // m, the lattice spacing
   std::optional<int> wall_body_id;  // body_id of the wall's particles; none without a wall
+  // Published values the case compares with (summary["paper_comparison"]), drawn as markers.
+  std::optional<double> paper_displacement_mm;
+  std::optional<double> paper_tilt_deg;
 };
 
 // The wall's body_id is the position of summary["wall"]["name"] in summary["bodies"], the

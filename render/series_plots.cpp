@@ -6,7 +6,15 @@
 
 namespace sphwall::render {
 
+std::vector<std::pair<double, double>> reference_markers(const std::string& column,
+                                                         const RunInfo& info, double t_end) {
+  if (column == "wall_dx" && info.paper_displacement_mm) return {{t_end, *info.paper_displacement_mm}};
+  if (column == "wall_tilt" && info.paper_tilt_deg) return {{t_end, *info.paper_tilt_deg}};
+  return {};
+}
+
 std::vector<std::filesystem::path> write_series_plots(const SeriesTable& series,
+                                                      const RunInfo& info,
                                                       const std::filesystem::path& folder) {
   std::vector<std::filesystem::path> written;
   const SeriesColumn* time = series.find("t");
@@ -27,7 +35,8 @@ std::vector<std::filesystem::path> write_series_plots(const SeriesTable& series,
   std::filesystem::create_directories(folder);
   ChartPlotter plotter(kPlotSize);
   for (const PlotSpec& spec : present) {
-    LineChart chart{spec.title, "t [s]", spec.axis_title, time->values, {}};
+    LineChart chart{spec.title, "t [s]", spec.axis_title, time->values, {}, {}, "paper"};
+    chart.reference = reference_markers(spec.column, info, time->values.back());
     for (const double value : series.find(spec.column)->values) {
       chart.y.push_back(spec.factor * value);
     }

@@ -7,6 +7,7 @@
 #include "render/pvd_collection.hpp"
 #include "render/run_info.hpp"
 #include "render/scene_framing.hpp"
+#include "render/series_plots.hpp"
 #include "render/series_table.hpp"
 #include "render/speed_scale.hpp"
 #include "render_test_support.hpp"
@@ -95,6 +96,20 @@ TEST(RenderHelpers, ReadsTheFixtureRun) {
   EXPECT_EQ(series.find("gravity")->unit, "m/s^2");
   EXPECT_EQ(series.find("t")->values.size(), series.rows());
   EXPECT_FALSE(series.find("no_such_column"));
+}
+
+// A case's published values become markers on the wall plots, at the end of the run.
+TEST(RenderHelpers, PaperValuesMarkTheWallPlots) {
+  RunInfo info;
+  EXPECT_TRUE(reference_markers("wall_dx", info, 6.0).empty());
+  info.paper_displacement_mm = 1.43;
+  info.paper_tilt_deg = 2.7;
+  const auto dx = reference_markers("wall_dx", info, 6.0);
+  ASSERT_EQ(dx.size(), 1u);
+  EXPECT_DOUBLE_EQ(dx[0].first, 6.0);
+  EXPECT_DOUBLE_EQ(dx[0].second, 1.43);
+  EXPECT_DOUBLE_EQ(reference_markers("wall_tilt", info, 6.0).at(0).second, 2.7);
+  EXPECT_TRUE(reference_markers("kinetic_energy", info, 6.0).empty());
 }
 
 }  // namespace
