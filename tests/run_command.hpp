@@ -13,8 +13,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_sphwall(const std::string& arguments) {
-  const std::string command = std::string(SPHWALL_EXECUTABLE) + " " + arguments + " 2>&1";
+// `prefix` goes before the executable (e.g. "env -u DISPLAY ").
+inline CommandResult run_sphwall(const std::string& arguments, const std::string& prefix = "") {
+  const std::string command =
+      prefix + std::string(SPHWALL_EXECUTABLE) + " " + arguments + " 2>&1";
   CommandResult result{-1, {}};
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;

@@ -6,6 +6,12 @@
 
 namespace sphwall {
 
+Box polygon_bounds(const std::vector<Vec2>& polygon) {
+  Box b{polygon.front(), polygon.front()};
+  for (const Vec2& v : polygon) b.min = b.min.cwiseMin(v), b.max = b.max.cwiseMax(v);
+  return b;
+}
+
 double polygon_area(const std::vector<Vec2>& poly) {
   double a = 0.0;
   for (std::size_t i = 0; i < poly.size(); ++i) {

@@ -5,9 +5,13 @@
 #include <optional>
 #include <vector>
 
+#include "core/neighbour_grid.hpp"
 #include "core/types.hpp"
 
 namespace sphwall {
+
+// Axis-aligned bounding box of a polygon's vertices.
+Box polygon_bounds(const std::vector<Vec2>& polygon);
 
 // Signed area (positive for counter-clockwise vertices).
 double polygon_area(const std::vector<Vec2>& polygon);

@@ -5,6 +5,8 @@
 #include <map>
 #include <numbers>
 
+#include "scene/geometry.hpp"
+
 namespace sphwall {
 
 namespace {
@@ -52,8 +54,8 @@ ColumnCollapseFigures measure_column_collapse(const Scene& scene, const Particle
                                               const std::vector<double>& ke) {
   const RegionSpec& region = scene.regions[region_index];
   const double dx = scene.dx;
-  Vec2 lo = region.polygon.front(), hi = lo;
-  for (const Vec2& v : region.polygon) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const Box bounds = polygon_bounds(region.polygon);
+  const Vec2 lo = bounds.min, hi = bounds.max;
 
   ColumnCollapseFigures f;
   f.initial_length = hi.x() - lo.x();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "scene/geometry.hpp"
+
 namespace sphwall {
 
 EarthPressureFigures measure_earth_pressure(const Scene& scene, int region_index,
@@ -10,9 +12,8 @@ EarthPressureFigures measure_earth_pressure(const Scene& scene, int region_index
   EarthPressureFigures f;
   const RegionSpec& region = scene.regions[region_index];
   const MaterialSpec& m = scene.materials[region.material];
-  double y0 = region.polygon.front().y(), y1 = y0;
-  for (const Vec2& v : region.polygon) y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
-  f.height = y1 - y0;
+  const Box bounds = polygon_bounds(region.polygon);
+  f.height = bounds.max.y() - bounds.min.y();
   f.unit_weight = m.density * scene.gravity.at(0.0);
   const double phi = m.friction_angle * std::numbers::pi / 180.0;
   f.k0 = 1.0 - std::sin(phi);

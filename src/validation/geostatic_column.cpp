@@ -3,14 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/geometry.hpp"
+
 namespace sphwall {
 
 GeostaticFigures measure_geostatic_column(const Scene& scene, const ParticleSet& p,
                                           int region_index, double gravity, double margin) {
   const RegionSpec& region = scene.regions[region_index];
   const MaterialSpec& material = scene.materials[region.material];
-  Vec2 lo = region.polygon.front(), hi = lo;
-  for (const Vec2& v : region.polygon) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const Box bounds = polygon_bounds(region.polygon);
+  const Vec2 lo = bounds.min, hi = bounds.max;
 
   GeostaticFigures f;
   const double nu = material.poisson_ratio;

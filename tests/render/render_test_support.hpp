@@ -40,16 +40,7 @@ inline std::filesystem::path copy_of_fixture(const std::string& fixture, const s
 
 // `sphwall ARGUMENTS` with DISPLAY removed from its environment, as on a machine without X.
 inline CommandResult run_sphwall_without_display(const std::string& arguments) {
-  const std::string command =
-      "env -u DISPLAY " + std::string(SPHWALL_EXECUTABLE) + " " + arguments + " 2>&1";
-  CommandResult result{-1, {}};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) result.output += buffer;
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return run_sphwall(arguments, "env -u DISPLAY ");
 }
 
 // The image of `png`; nullptr when it cannot be read.
