@@ -18,6 +18,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOCore)
 find_package(GTest REQUIRED)
+find_package(mstch REQUIRED)
+find_package(Boost REQUIRED)  # headers only: mstch's interface uses boost::variant
 
 # The version header carries the git SHA of the source; regenerated at every build.
 add_custom_target(sphwall_version

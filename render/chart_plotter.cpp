@@ -21,6 +21,9 @@ namespace sphwall::render {
 
 namespace {
 constexpr unsigned char kLineColour[4] = {31, 84, 166, 255};  // dark blue
+// Colours of further lines, distinct in print and for the common colour-vision deficiencies.
+constexpr unsigned char kMoreColours[][3] = {
+    {230, 159, 0}, {0, 158, 115}, {204, 121, 167}, {86, 180, 233}, {213, 94, 0}, {0, 0, 0}};
 constexpr float kLineWidth = 3.0f;
 constexpr double kTicks = 6.0;  // about as many intervals on an axis
 
@@ -59,6 +62,25 @@ void set_round_ticks(vtkAxis* axis, const std::vector<double>& values) {
   axis->SetNotation(vtkAxis::PRINTF_NOTATION);
   axis->SetLabelFormat("%g");
 }
+
+// A two-column table (x, y) for one plot of a chart.
+vtkSmartPointer<vtkTable> line_table(const std::string& x_name, const std::string& y_name,
+                                     const std::vector<double>& x, const std::vector<double>& y) {
+  vtkNew<vtkDoubleArray> xs;
+  xs->SetName(x_name.c_str());
+  vtkNew<vtkDoubleArray> ys;
+  ys->SetName(y_name.c_str());
+  const std::size_t n = std::min(x.size(), y.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    xs->InsertNextValue(x[i]);
+    ys->InsertNextValue(y[i]);
+  }
+  auto table = vtkSmartPointer<vtkTable>::New();
+  table->AddColumn(xs);
+  table->AddColumn(ys);
+  return table;
+}
+
 }  // namespace
 
 ChartPlotter::ChartPlotter(ImageSize size)
@@ -70,30 +92,35 @@ ChartPlotter::ChartPlotter(ImageSize size)
 }
 
 void ChartPlotter::plot(const LineChart& chart, const std::filesystem::path& png) {
-  vtkNew<vtkDoubleArray> xs;
-  xs->SetName(chart.x_title.c_str());
-  vtkNew<vtkDoubleArray> ys;
-  ys->SetName(chart.y_title.c_str());
-  const std::size_t n = std::min(chart.x.size(), chart.y.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    xs->InsertNextValue(chart.x[i]);
-    ys->InsertNextValue(chart.y[i]);
-  }
-  vtkNew<vtkTable> table;
-  table->AddColumn(xs);
-  table->AddColumn(ys);
-
   vtkNew<vtkChartXY> xy;
   xy->SetTitle(chart.title);
   xy->GetTitleProperties()->SetFontSize(static_cast<int>(1.15 * font_size_));
   xy->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
-  xy->SetShowLegend(!chart.reference.empty());
-  vtkPlot* line = xy->AddPlot(vtkChart::LINE);
+  xy->SetShowLegend(!chart.reference.empty() || !chart.more_lines.empty());
+  const auto table = line_table(chart.x_title, chart.y_title, chart.x, chart.y);
+  vtkPlot* line = xy->AddPlot(chart.point_markers ? vtkChart::POINTS : vtkChart::LINE);
   line->SetInputData(table, 0, 1);
   line->SetColor(kLineColour[0], kLineColour[1], kLineColour[2], kLineColour[3]);
   line->SetWidth(kLineWidth);
-  line->SetLabel("simulated");
+  line->SetLabel(chart.label);
+  if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
+    points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    points->SetMarkerSize(3.0f * kLineWidth);
+  }
   std::vector<double> all_x = chart.x, all_y = chart.y;
+  std::vector<vtkSmartPointer<vtkTable>> more_tables;
+  for (std::size_t k = 0; k < chart.more_lines.size(); ++k) {
+    const ChartLine& extra = chart.more_lines[k];
+    more_tables.push_back(line_table(chart.x_title, extra.label, extra.x, extra.y));
+    vtkPlot* other = xy->AddPlot(vtkChart::LINE);
+    other->SetInputData(more_tables.back(), 0, 1);
+    const auto* c = kMoreColours[k % std::size(kMoreColours)];
+    other->SetColor(c[0], c[1], c[2], 255);
+    other->SetWidth(kLineWidth);
+    other->SetLabel(extra.label);
+    all_x.insert(all_x.end(), extra.x.begin(), extra.x.end());
+    all_y.insert(all_y.end(), extra.y.begin(), extra.y.end());
+  }
   vtkNew<vtkTable> markers;
   if (!chart.reference.empty()) {
     vtkNew<vtkDoubleArray> rx, ry;

@@ -35,7 +35,12 @@ std::vector<std::filesystem::path> write_series_plots(const SeriesTable& series,
   std::filesystem::create_directories(folder);
   ChartPlotter plotter(kPlotSize);
   for (const PlotSpec& spec : present) {
-    LineChart chart{spec.title, "t [s]", spec.axis_title, time->values, {}, {}, "paper"};
+    LineChart chart;
+    chart.title = spec.title;
+    chart.x_title = "t [s]";
+    chart.y_title = spec.axis_title;
+    chart.x = time->values;
+    chart.reference_label = "paper";
     chart.reference = reference_markers(spec.column, info, time->values.back());
     for (const double value : series.find(spec.column)->values) {
       chart.y.push_back(spec.factor * value);

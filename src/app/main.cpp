@@ -4,7 +4,9 @@
 
 #include <exception>
 
+#include "app/report_command.hpp"
 #include "app/run_command.hpp"
+#include "app/sweep_command.hpp"
 #include "render/compare_command.hpp"
 #include "render/render_command.hpp"
 #include "version.hpp"
@@ -25,7 +27,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--overwrite", run.overwrite, "replace a run already in the output folder");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   bool report = false;
-  run_cmd->add_flag("--report", report, "render the run's figures when it ends (as sphwall render)");
+  run_cmd->add_flag("--report", report,
+                    "render the run's figures and write its report.html when it ends (as sphwall "
+                    "render and sphwall report)");
 
   std::filesystem::path check_scene;
   std::vector<std::string> check_overrides;
@@ -41,6 +45,27 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--key-frames", render.key_frames,
                          "four times (s) of the key frames, e.g. 0,0.2,0.7,0.84 (default: spread "
                          "evenly)");
+
+  std::filesystem::path report_folder;
+  auto* report_cmd = app.add_subcommand(
+      "report", "write report.html of a run or sweep folder (rendering figures it lacks)");
+  report_cmd->add_option("output", report_folder, "the run's or sweep's output folder")->required();
+
+  SweepOptions sweep;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "run the variants of a sweep file, each a run folder, and write the sweep report");
+  sweep_cmd->add_option("sweep", sweep.sweep_file, "sweep file (TOML)")->required();
+  sweep_cmd->add_option("-o,--output", sweep.output, "sweep folder")->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "variants run at a time (default 1)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--threads", sweep.threads,
+                        "OpenMP threads per variant (default: the cores shared out over the jobs)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--emit", sweep.emit,
+                        "write a Slurm array script (slurm) or a GNU parallel job list (parallel) "
+                        "of the unfinished variants instead of running them")
+      ->check(CLI::IsMember({"slurm", "parallel"}));
+  sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress lines");
 
   render::CompareOptions compare;
   auto* compare_cmd =
@@ -66,11 +91,15 @@ int main(int argc, char** argv) {
       render::RenderOptions figures;
       figures.output = run.output;
       const int rendered = render::render_command(figures);
-      return code != kOk ? code : rendered;
+      if (rendered != kOk) return code != kOk ? code : rendered;
+      const int reported = case_report_command(run.output, run.quiet);
+      return code != kOk ? code : reported;
     }
     if (*check_cmd) return check_command(check_scene, check_overrides);
     if (*render_cmd) return render::render_command(render);
     if (*compare_cmd) return render::compare_command(compare);
+    if (*report_cmd) return report_command(report_folder);
+    if (*sweep_cmd) return sweep_command(sweep);
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
     return kInternalError;

@@ -8,9 +8,6 @@
 
 namespace sphwall {
 
-namespace {
-
-// Shortest round-trip text of each number (0.1, not 0.10000000000000001).
 std::string value_text(const toml::node& node) {
   if (const auto* a = node.as_array()) {
     std::string out = "[";
@@ -32,6 +29,8 @@ std::string value_text(const toml::node& node) {
   });
   return out.str();
 }
+
+namespace {
 
 std::string quoted_key(std::string_view k) {
   for (char ch : k) {

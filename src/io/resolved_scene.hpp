@@ -11,6 +11,10 @@
 
 namespace sphwall {
 
+// A value as scene.resolved.toml writes it: numbers in their shortest round-trip text (0.1, not
+// 0.10000000000000001), arrays inline.
+std::string value_text(const toml::node& node);
+
 std::string format_resolved_scene(const toml::table& resolved, const ParameterTable& params);
 void write_resolved_scene(const std::filesystem::path& path, const toml::table& resolved,
                           const ParameterTable& params);

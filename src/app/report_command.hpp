@@ -1,0 +1,16 @@
+// `sphwall report OUT`: the HTML report of a run folder (OUT/report.html) or of a sweep folder
+// (OUT/report.html over its variants), drawing the run's figures first when it has none.
+#pragma once
+
+#include <filesystem>
+
+namespace sphwall {
+
+// Exit code: 0 written, 2 when OUT is neither a run nor a sweep folder or its files are
+// unreadable (the message names the file).
+int report_command(const std::filesystem::path& folder);
+
+// The report of one run folder, rendering its figures first when it has none. Same exit codes.
+int case_report_command(const std::filesystem::path& run_folder, bool quiet = false);
+
+}  // namespace sphwall

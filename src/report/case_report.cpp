@@ -1,0 +1,124 @@
+#include "report/case_report.hpp"
+
+#include <chrono>
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "render/plot_catalogue.hpp"
+#include "report/case_sections.hpp"
+#include "report/gravity_text.hpp"
+#include "report/json_path.hpp"
+#include "report/parameter_rows.hpp"
+#include "report/templates.hpp"
+#include "scene/parameters.hpp"
+#include "version.hpp"
+
+namespace sphwall::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string utc_now() {
+  return fmt::format("{:%Y-%m-%d %H:%M} UTC", fmt::gmtime(std::chrono::system_clock::now()));
+}
+
+mstch::array figure_plots(const fs::path& folder) {
+  mstch::array plots;
+  for (const auto& spec : render::plot_catalogue()) {
+    const fs::path png = fs::path("plots") / spec.file;
+    if (fs::exists(folder / png)) {
+      plots.push_back(mstch::map{{"src", png.generic_string()}, {"title", spec.title}});
+    }
+  }
+  return plots;
+}
+
+// The run's files a reviewer may want beside the report, where present.
+mstch::array file_links(const fs::path& folder) {
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"summary.json", "every figure of this report, machine-readable"},
+      {"scene.resolved.toml", "the scene as run, defaults filled in; runs again as it is"},
+      {"particles.pvd", "particle series for ParaView (File → Open), frames in vtu/"},
+      {"series.csv", "time series, one row per output step"},
+      {"series.h5", "the same time series in HDF5"},
+      {"animation.ogv", "animation of the velocity field (Ogg Theora)"},
+      {"frames/key_panel.png", "the four key frames as one figure"},
+  };
+  mstch::array links;
+  for (const auto& [file, note] : files) {
+    if (fs::exists(folder / file)) {
+      links.push_back(mstch::map{{"href", file}, {"label", file}, {"note", note}});
+    }
+  }
+  return links;
+}
+
+}  // namespace
+
+fs::path write_case_report(const fs::path& run_folder, const std::optional<ParentLink>& parent) {
+  const nlohmann::json summary = read_json_file((run_folder / "summary.json").string());
+  const ParameterTable params;
+  const fs::path resolved_file = run_folder / "scene.resolved.toml";
+  toml::table resolved;
+  try {
+    resolved = toml::parse_file(resolved_file.string());
+  } catch (const toml::parse_error& e) {
+    throw std::runtime_error(resolved_file.string() + ": cannot be parsed (" +
+                             std::string(e.description()) + ")");
+  }
+  const ParameterRows parameters = parameter_rows(resolved, params);
+  const std::string status = text_at(summary, "status", "unknown");
+
+  mstch::map page{
+      {"version", std::string(kVersion)},
+      {"git_sha", std::string(kGitSha)},
+      {"generated", utc_now()},
+      {"stylesheet", std::string("report.css")},
+      {"title", text_at(summary, "title", run_folder.filename().string())},
+      {"description", resolved["description"].value_or(std::string())},
+      {"scene", text_at(summary, "scene")},
+      {"status", status},
+      {"status_class", std::string(status == "completed" ? "ok" : "failed")},
+      {"outcome",
+       outcome_sentence(summary, gravity_text(resolved))},
+      {"failure", text_at(summary, "failure")},
+      {"plots", figure_plots(run_folder)},
+      {"design", design_section(summary)},
+      {"paper", paper_section(summary)},
+      {"validation", validation_section(summary)},
+      {"wall", wall_section(summary)},
+      {"study", false},
+      {"effects", effect_rows(summary)},
+      {"loop_seconds", fmt::format("{:.3g}", number_at(summary, "loop_seconds").value_or(0.0))},
+      {"run_stats", run_statistics(summary)},
+      {"run_version", text_at(summary, "version")},
+      {"run_git_sha", text_at(summary, "git_sha")},
+      {"run_date", text_at(summary, "date")},
+      {"kernel", text_at(summary, "kernel")},
+      {"changed", parameters.changed},
+      {"parameters", parameters.all},
+      {"changed_count", std::to_string(parameters.changed.size())},
+      {"parameter_count", std::to_string(parameters.all.size())},
+      {"links", file_links(run_folder)},
+  };
+  if (parent) page["parent_link"] = mstch::map{{"href", parent->href}, {"label", parent->label}};
+  if (fs::exists(run_folder / "frames" / "key_panel.png")) {
+    mstch::map panel{{"src", std::string("frames/key_panel.png")}};
+    if (fs::exists(run_folder / "animation.ogv")) {
+      panel["animation"] = mstch::map{{"href", std::string("animation.ogv")}};
+    }
+    page["key_panel"] = panel;
+  }
+
+  const fs::path html = run_folder / "report.html";
+  write_text_atomically(run_folder / "report.css", template_text("report.css"));
+  write_text_atomically(html, render_page("case", page));
+  return html;
+}
+
+}  // namespace sphwall::report

@@ -1,0 +1,34 @@
+// The sections of a case report built from summary.json. Each returns the section's context,
+// or `false` (the section is left out) when the run has nothing for it.
+#pragma once
+
+#include <mstch/mstch.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace sphwall::report {
+
+// Sliding and overturning factors against their minimums, the earth-pressure inputs and the
+// simulated outcome beside them (summary["design_checks"]).
+mstch::node design_section(const nlohmann::json& summary);
+
+// The published values the case compares with (summary["paper_comparison"]).
+mstch::node paper_section(const nlohmann::json& summary);
+
+// The case's validation figures against their reference (summary["validation"]).
+mstch::node validation_section(const nlohmann::json& summary);
+
+// The wall's final state (summary["wall"]).
+mstch::node wall_section(const nlohmann::json& summary);
+
+// One row per effect and core phase: reason, calls, seconds and share of the step loop.
+mstch::array effect_rows(const nlohmann::json& summary);
+
+// Particles, steps, times, throughput and threads.
+mstch::map run_statistics(const nlohmann::json& summary);
+
+// One paragraph: what happened (stayed / slid x mm / tilted y°), and how the design checks and
+// the published result compare.
+std::string outcome_sentence(const nlohmann::json& summary, const std::string& gravity_text);
+
+}  // namespace sphwall::report

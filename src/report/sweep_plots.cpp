@@ -1,0 +1,122 @@
+#include "report/sweep_plots.hpp"
+
+#include "render/chart_plotter.hpp"
+#include "render/input_error.hpp"
+#include "render/series_table.hpp"
+#include "report/json_path.hpp"
+
+namespace sphwall::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr render::ImageSize kSweepPlotSize{1200, 750};
+
+struct Overlay {
+  std::string file;
+  std::string title;
+  std::string column;
+  double factor;
+  std::string axis;
+};
+
+// One line per variant of `column` against time; false when no variant has the column.
+bool overlay_chart(const std::vector<SweepRun>& runs, const Overlay& o, render::LineChart& chart) {
+  chart.title = o.title;
+  chart.x_title = "t [s]";
+  chart.y_title = o.axis;
+  bool first = true;
+  for (const auto& run : runs) {
+    if (run.summary.is_null()) continue;
+    render::SeriesTable series;
+    try {
+      series = render::SeriesTable::read_csv(run.folder / "series.csv");
+    } catch (const render::InputError&) {
+      continue;
+    }
+    const auto* t = series.find("t");
+    const auto* y = series.find(o.column);
+    if (t == nullptr || y == nullptr) continue;
+    render::ChartLine line{run.name, t->values, y->values};
+    for (double& v : line.y) v *= o.factor;
+    if (first) {
+      chart.label = line.label;
+      chart.x = std::move(line.x);
+      chart.y = std::move(line.y);
+      first = false;
+    } else {
+      chart.more_lines.push_back(std::move(line));
+    }
+  }
+  return !first;
+}
+
+struct Trend {
+  std::string file;
+  std::string title;
+  std::string ours;    // summary key, SI
+  double factor;       // to the plotted unit
+  std::string paper;   // summary key of the published value, in the plotted unit
+  std::string axis;
+};
+
+bool trend_chart(const std::vector<SweepRun>& runs, const Trend& tr, const std::string& swept,
+                 render::LineChart& chart) {
+  chart.title = tr.title + " against " + swept;
+  chart.x_title = swept;
+  chart.y_title = tr.axis;
+  chart.point_markers = true;
+  chart.reference_label = "published";
+  for (const auto& run : runs) {
+    if (run.summary.is_null() || !run.swept_value) continue;
+    if (const auto v = number_at(run.summary, tr.ours)) {
+      chart.x.push_back(*run.swept_value);
+      chart.y.push_back(*v * tr.factor);
+    }
+    if (const auto p = number_at(run.summary, tr.paper)) {
+      chart.reference.emplace_back(*run.swept_value, *p);
+    }
+  }
+  return !chart.x.empty();
+}
+
+}  // namespace
+
+std::vector<SweepFigure> write_sweep_plots(const std::vector<SweepRun>& runs,
+                                           const std::string& swept_label,
+                                           const fs::path& sweep_folder) {
+  const std::vector<Overlay> overlays{
+      {"displacement_overlay.png", "Wall horizontal displacement", "wall_dx", 1e3,
+       "displacement u_x [mm]"},
+      {"tilt_overlay.png", "Wall tilt (+ leaning forward)", "wall_tilt", 1.0, "tilt [deg]"},
+      {"kinetic_energy_overlay.png", "Kinetic energy", "kinetic_energy", 1.0,
+       "kinetic energy [J/m]"},
+  };
+  const std::vector<Trend> trends{
+      {"final_displacement.png", "Final wall displacement", "wall.final_displacement_x_m", 1e3,
+       "paper_comparison.paper_displacement_mm", "final u_x [mm]"},
+      {"final_tilt.png", "Final wall tilt", "wall.final_tilt_deg", 1.0,
+       "paper_comparison.paper_tilt_deg", "final tilt [deg]"},
+  };
+  std::vector<SweepFigure> figures;
+  render::ChartPlotter plotter(kSweepPlotSize);
+  fs::create_directories(sweep_folder / "plots");
+  for (const auto& o : overlays) {
+    render::LineChart chart;
+    if (!overlay_chart(runs, o, chart)) continue;
+    plotter.plot(chart, sweep_folder / "plots" / o.file);
+    figures.push_back({"plots/" + o.file, chart.title + ", every variant"});
+  }
+  if (swept_label.empty()) return figures;
+  for (const auto& tr : trends) {
+    render::LineChart chart;
+    if (!trend_chart(runs, tr, swept_label, chart)) continue;
+    plotter.plot(chart, sweep_folder / "plots" / tr.file);
+    figures.push_back({"plots/" + tr.file,
+                       chart.title + (chart.reference.empty() ? "" : ", published values as ◆")});
+  }
+  return figures;
+}
+
+}  // namespace sphwall::report

@@ -1,0 +1,179 @@
+#include "report/sweep_report.hpp"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "report/case_report.hpp"
+#include "report/json_path.hpp"
+#include "report/number_cell.hpp"
+#include "report/sweep_plots.hpp"
+#include "report/templates.hpp"
+#include "scene/parameters.hpp"
+#include "version.hpp"
+
+namespace sphwall::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The result columns of the variant table: header, summary key, scale.
+struct ResultColumn {
+  std::string header;
+  std::string key;
+  double scale;
+};
+
+const std::vector<ResultColumn>& result_columns() {
+  static const std::vector<ResultColumn> columns{
+      {"final u_x [mm]", "wall.final_displacement_x_m", 1e3},
+      {"largest |u_x| [mm]", "wall.max_abs_displacement_x_m", 1e3},
+      {"final tilt [°]", "wall.final_tilt_deg", 1.0},
+      {"published u_x [mm]", "paper_comparison.paper_displacement_mm", 1.0},
+      {"published tilt [°]", "paper_comparison.paper_tilt_deg", 1.0},
+      {"soil particles", "particles.soil", 1.0},
+      {"steps", "steps", 1.0},
+      {"wall time [s]", "wall_seconds", 1.0},
+      {"M particle-steps/s", "particle_steps_per_second", 1e-6},
+  };
+  return columns;
+}
+
+std::string axis_label(const nlohmann::json& dimension) {
+  const std::string key = dimension.value("key", std::string());
+  const std::string label = dimension.value("label", key);
+  const ParameterTable params;
+  const ParamSpec* spec = params.find(key);
+  return spec && spec->unit != "-" ? label + " [" + spec->unit + "]" : label;
+}
+
+std::string sweep_outcome(const std::vector<SweepRun>& runs) {
+  std::size_t finished = 0, failed = 0, missing = 0;
+  for (const auto& r : runs) {
+    if (r.summary.is_null()) ++missing;
+    else if (text_at(r.summary, "status") == "completed") ++finished;
+    else ++failed;
+  }
+  std::string text = fmt::format("{} of {} variants completed", finished, runs.size());
+  if (failed) text += fmt::format(", {} stopped with a failure", failed);
+  if (missing) text += fmt::format(", {} not run yet", missing);
+  text += ".";
+  // The spread of the wall's response over the variants, where they have a wall.
+  std::optional<std::pair<double, std::string>> low, high;
+  for (const auto& r : runs) {
+    const auto v = r.summary.is_null() ? std::nullopt
+                                       : number_at(r.summary, "wall.final_displacement_x_m");
+    if (!v) continue;
+    if (!low || *v < low->first) low = {{*v, r.name}};
+    if (!high || *v > high->first) high = {{*v, r.name}};
+  }
+  if (low && high) {
+    text += fmt::format(" Final wall displacement ranges from {} mm ({}) to {} mm ({}).",
+                        format_significant(low->first * 1e3, 3), low->second,
+                        format_significant(high->first * 1e3, 3), high->second);
+  }
+  return text;
+}
+
+}  // namespace
+
+fs::path write_sweep_report(const fs::path& folder) {
+  const nlohmann::json manifest = read_json_file((folder / "sweep.json").string());
+  const nlohmann::json& dims = manifest.at("dimensions");
+  const nlohmann::json& variants = manifest.at("variants");
+  std::optional<std::size_t> against;
+  for (std::size_t k = 0; k < dims.size(); ++k) {
+    if (manifest["plot_against"].is_string() && dims[k].value("key", "") == manifest["plot_against"])
+      against = k;
+  }
+
+  std::vector<SweepRun> runs;
+  for (const auto& v : variants) {
+    SweepRun run{v.at("name").get<std::string>(), folder / v.at("name").get<std::string>(),
+                 nullptr, std::nullopt};
+    if (fs::exists(run.folder / "summary.json")) {
+      run.summary = read_json_file((run.folder / "summary.json").string());
+    }
+    if (against && v.at("values")[*against].is_number()) {
+      run.swept_value = v.at("values")[*against].get<double>();
+    }
+    runs.push_back(std::move(run));
+  }
+  const std::string title = manifest.value("title", folder.filename().string());
+  const auto figures = write_sweep_plots(runs, against ? axis_label(dims[*against]) : "", folder);
+
+  mstch::array plot_list;
+  for (const auto& f : figures) plot_list.push_back(mstch::map{{"src", f.src}, {"title", f.title}});
+  mstch::array dimension_list;
+  for (std::size_t k = 0; k < dims.size(); ++k) {
+    dimension_list.push_back(mstch::map{{"key", dims[k].value("key", std::string())},
+                                        {"label", axis_label(dims[k])},
+                                        {"last", k + 1 == dims.size()}});
+  }
+  mstch::array columns;
+  for (const auto& c : result_columns()) columns.push_back(c.header);
+
+  mstch::array rows;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const SweepRun& run = runs[i];
+    mstch::array values;
+    const auto& given = variants[i].at("values");
+    for (std::size_t k = 0; k < given.size(); ++k) {
+      if (given[k].is_number()) {
+        values.push_back(mstch::map{
+            {"number", number_cell(given[k].get<double>(),
+                                   {"sweep.json", fmt::format("variants.{}.values.{}", i, k)})}});
+      } else {
+        values.push_back(mstch::map{{"text", given[k].get<std::string>()}});
+      }
+    }
+    mstch::array cells;
+    const std::string source = run.name + "/summary.json";
+    for (const auto& c : result_columns()) {
+      const auto v = run.summary.is_null() ? std::nullopt : number_at(run.summary, c.key);
+      cells.push_back(v ? mstch::map{{"cell", number_cell(*v, {source, c.key}, c.scale)}}
+                        : mstch::map{{"cell", false}});
+    }
+    const std::string status =
+        run.summary.is_null() ? "not run" : text_at(run.summary, "status", "unknown");
+    mstch::map row{{"name", run.name},
+                   {"values", values},
+                   {"status", status},
+                   {"status_class", std::string(status == "completed" ? "ok" : "failed")},
+                   {"cells", cells}};
+    if (!run.summary.is_null()) {
+      write_case_report(run.folder, ParentLink{"../report.html", "Sweep: " + title});
+      row["report"] = mstch::map{{"href", run.name + "/report.html"}};
+    }
+    rows.push_back(std::move(row));
+  }
+
+  mstch::map page{
+      {"version", std::string(kVersion)},
+      {"git_sha", std::string(kGitSha)},
+      {"generated", fmt::format("{:%Y-%m-%d %H:%M} UTC",
+                                fmt::gmtime(std::chrono::system_clock::now()))},
+      {"stylesheet", std::string("report.css")},
+      {"title", title},
+      {"description", manifest.value("description", std::string())},
+      {"sweep_file", fs::path(manifest.value("sweep_file", std::string())).filename().string()},
+      {"combine", manifest.value("combine", std::string("product"))},
+      {"variant_count", std::to_string(runs.size())},
+      {"dimensions", dimension_list},
+      {"outcome", sweep_outcome(runs)},
+      {"plots", plot_list},
+      {"columns", columns},
+      {"variants", rows},
+      {"logs", fs::exists(folder / "logs")},
+  };
+  const fs::path html = folder / "report.html";
+  write_text_atomically(folder / "report.css", template_text("report.css"));
+  write_text_atomically(html, render_page("sweep", page));
+  return html;
+}
+
+}  // namespace sphwall::report

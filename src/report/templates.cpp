@@ -1,0 +1,25 @@
+#include "report/templates.hpp"
+
+#include <stdexcept>
+
+namespace sphwall::report {
+
+const std::string& template_text(const std::string& name) {
+  const auto& files = embedded_templates();
+  const auto it = files.find(name);
+  if (it == files.end()) throw std::logic_error("no report template " + name);
+  return it->second;
+}
+
+std::string render_page(const std::string& page, const mstch::map& context) {
+  std::map<std::string, std::string> partials;
+  const std::string extension = ".mustache";
+  for (const auto& [name, text] : embedded_templates()) {
+    if (name.size() > extension.size() && name.ends_with(extension)) {
+      partials[name.substr(0, name.size() - extension.size())] = text;
+    }
+  }
+  return mstch::render(template_text(page + extension), context, partials);
+}
+
+}  // namespace sphwall::report

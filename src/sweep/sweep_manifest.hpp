@@ -1,0 +1,21 @@
+// DIR/sweep.json: what a sweep folder holds (its dimensions and variants), written before any
+// variant runs, so that `sphwall report DIR` and a cluster's jobs need nothing else.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "sweep/sweep_spec.hpp"
+#include "sweep/variants.hpp"
+
+namespace sphwall {
+
+nlohmann::json sweep_manifest(const SweepSpec& spec, const std::vector<Variant>& variants);
+
+// A variant has finished when its summary.json says "completed" and its scene.resolved.toml
+// is the one this sweep would run now (so an edited base scene runs again).
+bool variant_finished(const std::filesystem::path& variant_folder,
+                      const std::string& resolved_scene_text);
+
+}  // namespace sphwall

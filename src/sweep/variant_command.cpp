@@ -1,0 +1,44 @@
+#include "sweep/variant_command.hpp"
+
+namespace sphwall {
+
+std::filesystem::path own_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
+
+std::vector<std::string> variant_arguments(const Variant& variant,
+                                           const std::filesystem::path& sweep_folder, int threads) {
+  std::vector<std::string> args{own_executable().string(),
+                                "run",
+                                variant.scene.string(),
+                                "-o",
+                                std::filesystem::absolute(sweep_folder / variant.name).string(),
+                                "--overwrite",
+                                "--quiet",
+                                "--report"};
+  if (threads > 0) {
+    args.push_back("--threads");
+    args.push_back(std::to_string(threads));
+  }
+  for (const auto& o : variant.overrides) {
+    args.push_back("--set");
+    args.push_back(o);
+  }
+  return args;
+}
+
+std::string shell_quote(const std::string& word) {
+  const bool safe = !word.empty() && word.find_first_not_of(
+                                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789_-./=:,+@%") == std::string::npos;
+  if (safe) return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string shell_command(const std::vector<std::string>& arguments) {
+  std::string line;
+  for (const auto& a : arguments) line += (line.empty() ? "" : " ") + shell_quote(a);
+  return line;
+}
+
+}  // namespace sphwall
