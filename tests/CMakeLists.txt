@@ -33,3 +33,4 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 gtest_discover_tests(command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS command
                      ENVIRONMENT "OMP_NUM_THREADS=1")
 add_subdirectory(render)
+add_subdirectory(report)

@@ -114,8 +114,18 @@ fs::path write_sweep_report(const fs::path& folder) {
                                         {"label", axis_label(dims[k])},
                                         {"last", k + 1 == dims.size()}});
   }
+  // Only the columns some variant has a value for (a sweep without a wall has no wall columns).
+  std::vector<ResultColumn> shown;
+  for (const auto& c : result_columns()) {
+    for (const auto& run : runs) {
+      if (!run.summary.is_null() && number_at(run.summary, c.key)) {
+        shown.push_back(c);
+        break;
+      }
+    }
+  }
   mstch::array columns;
-  for (const auto& c : result_columns()) columns.push_back(c.header);
+  for (const auto& c : shown) columns.push_back(c.header);
 
   mstch::array rows;
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -133,7 +143,7 @@ fs::path write_sweep_report(const fs::path& folder) {
     }
     mstch::array cells;
     const std::string source = run.name + "/summary.json";
-    for (const auto& c : result_columns()) {
+    for (const auto& c : shown) {
       const auto v = run.summary.is_null() ? std::nullopt : number_at(run.summary, c.key);
       cells.push_back(v ? mstch::map{{"cell", number_cell(*v, {source, c.key}, c.scale)}}
                         : mstch::map{{"cell", false}});

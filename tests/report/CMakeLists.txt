@@ -1,0 +1,16 @@
+# Tests of the HTML reports and sweeps (label "report"): the numbers of a report against the
+# run's files, the report in headless Chromium (screenshots in test-output/screenshots/), and
+# `sphwall sweep` run twice, emitting job lists, and refusing bad sweep files.
+add_executable(report_tests
+  browser_check.cpp
+  report_checks.cpp
+  test_case_report.cpp
+  test_sweep.cpp
+)
+target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_options(report_tests PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
+target_link_libraries(report_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)
+target_compile_definitions(report_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS})
+add_dependencies(report_tests sphwall)
+gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS report
+                     ENVIRONMENT "OMP_NUM_THREADS=1")

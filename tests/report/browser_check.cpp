@@ -1,0 +1,136 @@
+#include "browser_check.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "report_checks.hpp"
+
+namespace sphwall::testing {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Records failed loads (capturing 'error' events reach <img> and <link> failures), script
+// errors and console.error/warn calls; after 'load', writes them and the images that did not
+// decode into <pre id="sphwall-probe"> as JSON.
+constexpr const char* kProbe = R"(<script>
+(function () {
+  var found = {errors: [], broken_images: [], images: 0, links: []};
+  window.addEventListener('error', function (e) {
+    var t = e.target;
+    found.errors.push(t && t !== window ? 'failed to load ' + t.tagName + ' ' + (t.src || t.href)
+                                        : 'script error: ' + e.message);
+  }, true);
+  ['error', 'warn'].forEach(function (level) {
+    var original = console[level];
+    console[level] = function () {
+      found.errors.push('console.' + level + ': ' + Array.prototype.join.call(arguments, ' '));
+      original.apply(console, arguments);
+    };
+  });
+  window.addEventListener('load', function () {
+    var images = document.querySelectorAll('img');
+    found.images = images.length;
+    images.forEach(function (i) {
+      if (!i.complete || i.naturalWidth === 0) found.broken_images.push(i.getAttribute('src'));
+    });
+    document.querySelectorAll('a[href]').forEach(function (a) { found.links.push(a.getAttribute('href')); });
+    var pre = document.createElement('pre');
+    pre.id = 'sphwall-probe';
+    pre.textContent = JSON.stringify(found);
+    document.body.appendChild(pre);
+  });
+})();
+</script>)";
+
+struct Output {
+  int status;
+  std::string text;
+};
+
+Output run(const std::string& command) {
+  Output out{-1, {}};
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return out;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) out.text += buffer;
+  out.status = pclose(pipe);
+  return out;
+}
+
+std::string chromium_command(const fs::path& profile) {
+  // A fresh profile and no network, sync, updates or first-run UI: the page alone.
+  return "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic "
+         "--no-first-run --disable-background-networking --disable-component-update "
+         "--disable-sync --disable-extensions --allow-file-access-from-files --user-data-dir='" +
+         profile.string() + "' ";
+}
+
+std::string unescape_html_text(std::string s) {
+  const std::vector<std::pair<std::string, std::string>> entities{
+      {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}};
+  for (const auto& [from, to] : entities) {
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+      s.replace(at, from.size(), to);
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+BrowserResult load_in_chromium(const fs::path& report, const fs::path& screenshot) {
+  BrowserResult result;
+  if (run("command -v chromium >/dev/null 2>&1").status != 0) {
+    result.failure = "chromium is not installed (scripts/setup.sh installs it)";
+    return result;
+  }
+  const fs::path folder = fs::absolute(report).parent_path();
+  const fs::path probe = folder / "_browser_probe.html";
+  std::string html = read_text(report);
+  const std::size_t head = html.find("<head>");
+  if (head == std::string::npos) {
+    result.failure = "the report has no <head>";
+    return result;
+  }
+  html.insert(head + 6, kProbe);
+  std::ofstream(probe) << html;
+  const fs::path profile = screenshot.parent_path() / "chromium-profile";
+  fs::remove_all(profile);
+  const Output dom = run(chromium_command(profile) + "--dump-dom --virtual-time-budget=10000 'file://" +
+                         probe.string() + "' 2>/dev/null");
+  fs::remove(probe);
+  const std::regex pre("<pre id=\"sphwall-probe\">([\\s\\S]*?)</pre>");
+  std::smatch m;
+  if (!std::regex_search(dom.text, m, pre)) {
+    result.failure = "the probe did not report (chromium exit status " +
+                     std::to_string(dom.status) + ")";
+    return result;
+  }
+  const auto found = nlohmann::json::parse(unescape_html_text(m[1].str()));
+  result.errors = found["errors"].get<std::vector<std::string>>();
+  result.broken_images = found["broken_images"].get<std::vector<std::string>>();
+  result.images = found["images"].get<int>();
+  result.links = found["links"].get<std::vector<std::string>>();
+
+  fs::remove_all(profile);
+  fs::create_directories(screenshot.parent_path());
+  const Output shot = run(chromium_command(profile) + "--enable-logging=stderr --v=1 "
+                          "--hide-scrollbars --window-size=1280,6000 --screenshot='" +
+                          screenshot.string() + "' 'file://" + fs::absolute(report).string() +
+                          "' 2>&1");
+  std::istringstream lines(shot.text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find(":CONSOLE") != std::string::npos) result.console.push_back(line);
+  }
+  fs::remove_all(profile);
+  result.ran = fs::exists(screenshot);
+  if (!result.ran) result.failure = "no screenshot was written";
+  return result;
+}
+
+}  // namespace sphwall::testing

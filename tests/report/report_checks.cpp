@@ -1,0 +1,200 @@
+#include "report_checks.hpp"
+
+#include "scene/parameters.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <variant>
+
+namespace sphwall::testing {
+
+using sphwall::ParamSpec;
+using sphwall::ParameterTable;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string decode_entities(std::string s) {
+  const std::vector<std::pair<std::string, std::string>> entities{
+      {"&quot;", "\""}, {"&#39;", "'"}, {"&#x27;", "'"}, {"&#x2F;", "/"}, {"&#47;", "/"},
+      {"&lt;", "<"},    {"&gt;", ">"},  {"&amp;", "&"}};
+  for (const auto& [from, to] : entities) {
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+      s.replace(at, from.size(), to);
+    }
+  }
+  return s;
+}
+
+std::string attribute(const std::string& tag, const std::string& name) {
+  const std::regex pattern(name + "=\"([^\"]*)\"");
+  std::smatch m;
+  return std::regex_search(tag, m, pattern) ? decode_entities(m[1].str()) : std::string();
+}
+
+// A JSON node by dotted path; digits index arrays. Written independently of the report's own.
+const nlohmann::json* json_at(const nlohmann::json& root, const std::string& path) {
+  const nlohmann::json* node = &root;
+  std::stringstream segments(path);
+  std::string segment;
+  while (std::getline(segments, segment, '.')) {
+    if (node->is_array()) {
+      const std::size_t i = std::stoul(segment);
+      if (i >= node->size()) return nullptr;
+      node = &(*node)[i];
+    } else if (node->is_object() && node->contains(segment)) {
+      node = &(*node)[segment];
+    } else {
+      return nullptr;
+    }
+  }
+  return node;
+}
+
+// A TOML value as a flat list of its leaves (numbers as doubles), to compare independently of
+// how the value is written.
+using Leaf = std::variant<double, std::string, bool>;
+void flatten(const toml::node& n, std::vector<Leaf>& out) {
+  if (const auto* a = n.as_array()) {
+    for (const auto& item : *a) flatten(item, out);
+  } else if (auto d = n.value<double>(); d && (n.is_floating_point() || n.is_integer())) {
+    out.emplace_back(*d);
+  } else if (auto b = n.value<bool>(); b && n.is_boolean()) {
+    out.emplace_back(*b);
+  } else if (auto s = n.value<std::string>()) {
+    out.emplace_back(*s);
+  }
+}
+
+// 0.05 for "12.3", 0.5 for "16232", 0.0005e5 for "3.102e+05".
+double half_unit_of_last_digit(const std::string& text) {
+  const std::size_t e = text.find_first_of("eE");
+  const std::string mantissa = text.substr(0, e);
+  const std::size_t dot = mantissa.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  const int exponent = e == std::string::npos ? 0 : std::stoi(text.substr(e + 1));
+  return 0.5 * std::pow(10.0, exponent - decimals);
+}
+
+}  // namespace
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<ReportCell> report_cells(const std::string& html) {
+  std::vector<ReportCell> cells;
+  const std::regex td("<td([^>]*)>([\\s\\S]*?)</td>");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), td); it != std::sregex_iterator();
+       ++it) {
+    const std::string tag = (*it)[1].str();
+    cells.push_back({attribute(tag, "class"), attribute(tag, "data-source"),
+                     attribute(tag, "data-key"), attribute(tag, "data-scale"),
+                     decode_entities((*it)[2].str())});
+  }
+  return cells;
+}
+
+std::vector<std::string> relative_references(const std::string& html) {
+  std::vector<std::string> refs;
+  const std::regex ref("(?:src|href)=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator();
+       ++it) {
+    const std::string target = decode_entities((*it)[1].str());
+    if (target.empty() || target[0] == '#' || target.find("://") != std::string::npos) continue;
+    refs.push_back(target);
+  }
+  return refs;
+}
+
+std::vector<std::string> mismatched_cells(const fs::path& folder,
+                                          const std::vector<ReportCell>& cells,
+                                          int& numbers_checked, int& values_checked) {
+  std::vector<std::string> problems;
+  std::map<std::string, nlohmann::json> json_files;
+  std::map<std::string, toml::table> toml_files;
+  numbers_checked = values_checked = 0;
+  const ParameterTable params;
+  for (const auto& c : cells) {
+    if (c.css_class == "num") {
+      if (!json_files.count(c.source)) {
+        std::ifstream in(folder / c.source);
+        json_files[c.source] = in ? nlohmann::json::parse(in) : nlohmann::json();
+      }
+      const nlohmann::json* node = json_at(json_files[c.source], c.key);
+      if (node == nullptr || !node->is_number()) {
+        problems.push_back(c.source + ": no number at " + c.key);
+        continue;
+      }
+      const double expected = node->get<double>() * std::stod(c.scale);
+      char* end = nullptr;
+      const double shown = std::strtod(c.text.c_str(), &end);
+      if (end == c.text.c_str()) {
+        problems.push_back(c.key + ": shown text \"" + c.text + "\" is not a number");
+        continue;
+      }
+      // Equal to the precision shown: within half a unit of the last digit shown.
+      if (std::abs(shown - expected) > half_unit_of_last_digit(c.text) * 1.0001) {
+        problems.push_back(c.source + ":" + c.key + " shows " + c.text + ", the file has " +
+                           std::to_string(expected));
+      }
+      ++numbers_checked;
+    } else if (c.css_class == "toml") {
+      if (!toml_files.count(c.source)) toml_files[c.source] = toml::parse_file((folder / c.source).string());
+      const toml::node* node = toml_files[c.source].at_path(c.key).node();
+      if (node == nullptr) {
+        problems.push_back(c.source + ": no value at " + c.key);
+        continue;
+      }
+      std::vector<Leaf> shown, expected;
+      flatten(*node, expected);
+      try {
+        flatten(*toml::parse("v = " + c.text).get("v"), shown);
+      } catch (const toml::parse_error&) {
+        problems.push_back(c.key + ": shown value \"" + c.text + "\" is not TOML");
+        continue;
+      }
+      if (shown != expected) problems.push_back(c.key + ": shown \"" + c.text + "\" differs");
+      ++values_checked;
+    } else if (c.css_class == "default") {
+      // A parameter's default as declared in the parameter table.
+      const ParamSpec* spec = params.find(c.key);
+      if (spec == nullptr) {
+        problems.push_back(c.key + ": not a declared parameter");
+      } else if (!spec->default_toml) {
+        if (c.text != "(required)") problems.push_back(c.key + ": has no default, shows " + c.text);
+      } else {
+        std::vector<Leaf> shown, declared;
+        flatten(*toml::parse("v = " + *spec->default_toml).get("v"), declared);
+        try {
+          flatten(*toml::parse("v = " + c.text).get("v"), shown);
+        } catch (const toml::parse_error&) {
+          problems.push_back(c.key + ": default \"" + c.text + "\" is not TOML");
+          continue;
+        }
+        if (shown != declared) problems.push_back(c.key + ": default \"" + c.text + "\" differs");
+        ++values_checked;
+      }
+    } else if (c.css_class.rfind("text", 0) == 0) {
+      // Words only: a number must not hide in a text cell, unchecked.
+      if (std::regex_match(c.text, std::regex("\\s*[-+]?[0-9][0-9.eE+-]*\\s*"))) {
+        problems.push_back("the number \"" + c.text + "\" is shown in a text cell");
+      }
+    } else {
+      problems.push_back("a cell of class \"" + c.css_class + "\" (\"" + c.text +
+                         "\") names no source: use class num, toml or text");
+    }
+  }
+  return problems;
+}
+
+}  // namespace sphwall::testing

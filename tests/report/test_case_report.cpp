@@ -1,0 +1,129 @@
+// The report of one run: every number in its tables equals the one in the run's files, it is
+// self-contained, and it opens in headless Chromium with no error and every image decoded.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "browser_check.hpp"
+#include "report_checks.hpp"
+#include "run_command.hpp"
+
+namespace sphwall {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_sphwall;
+
+// A small run with a wall, design checks and validation figures (about 3 s): the earth-pressure
+// case coarsened, with an overturning minimum this wall misses so that one check fails.
+class CaseReport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = testing::scratch_dir("report/case");
+    const fs::path scene = testing::source_dir() / "cases" / "verification" / "wall_earth_pressure.toml";
+    run_ = run_sphwall("run " + scene.string() + " -o " + folder_.string() +
+                                    " --quiet --report --set sph.dx=0.1 --set time.end=0.5"
+                                    " --set design.overturning_minimum=99");
+    if (run_.exit_code != 0) return;
+    html_ = testing::read_text(folder_ / "report.html");
+    summary_ = nlohmann::json::parse(testing::read_text(folder_ / "summary.json"));
+  }
+  // A failed run fails every test (a failure in SetUpTestSuite would only skip them).
+  void SetUp() override { ASSERT_EQ(run_.exit_code, 0) << run_.output; }
+
+  static testing::CommandResult run_;
+  static fs::path folder_;
+  static std::string html_;
+  static nlohmann::json summary_;
+};
+testing::CommandResult CaseReport::run_;
+fs::path CaseReport::folder_;
+std::string CaseReport::html_;
+nlohmann::json CaseReport::summary_;
+
+TEST_F(CaseReport, EveryNumberInItsTablesEqualsTheRunsFiles) {
+  const auto cells = testing::report_cells(html_);
+  int numbers = 0, values = 0;
+  const auto problems = testing::mismatched_cells(folder_, cells, numbers, values);
+  for (const auto& p : problems) ADD_FAILURE() << p;
+  // Design checks, wall, effects, run statistics, validation: dozens of numbers; every
+  // parameter of scene.resolved.toml.
+  EXPECT_GE(numbers, 60);
+  EXPECT_GE(values, 50);
+}
+
+TEST_F(CaseReport, ShowsEverySectionAReviewerNeeds) {
+  for (const char* id : {"outcome", "motion", "plots", "design-checks", "validation", "wall",
+                         "effects", "run", "parameters", "files"}) {
+    EXPECT_NE(html_.find(std::string("<section id=\"") + id + "\""), std::string::npos) << id;
+  }
+  EXPECT_NE(html_.find("src=\"frames/key_panel.png\""), std::string::npos);
+  EXPECT_NE(html_.find("src=\"plots/wall_displacement.png\""), std::string::npos);
+  EXPECT_NE(html_.find("href=\"particles.pvd\""), std::string::npos);
+  EXPECT_NE(html_.find("href=\"animation.ogv\""), std::string::npos);
+  for (const auto& e : summary_["effects"]) {
+    EXPECT_NE(html_.find("<code>" + e["name"].get<std::string>() + "</code>"), std::string::npos)
+        << e["name"];
+  }
+}
+
+TEST_F(CaseReport, MarksEachDesignCheckPassOrFailByItsMinimum) {
+  ASSERT_TRUE(summary_["design_checks"]["sliding_pass"].is_boolean());
+  ASSERT_FALSE(summary_["design_checks"]["overturning_pass"].get<bool>());
+  const auto row = [&](const std::string& label) {
+    const std::size_t at = html_.find(label);
+    return at == std::string::npos ? std::string() : html_.substr(at, html_.find("</tr>", at) - at);
+  };
+  const std::string sliding = summary_["design_checks"]["sliding_pass"].get<bool>() ? "pass" : "fail";
+  EXPECT_NE(row("Sliding F_s").find("verdict " + sliding + "\">" + sliding), std::string::npos);
+  EXPECT_NE(row("Overturning F_t").find("verdict fail\">fail"), std::string::npos);
+}
+
+TEST_F(CaseReport, ListsValuesThatDifferFromDefaultsFirst) {
+  const std::size_t changed_table = html_.find("<table class=\"parameters\">");
+  const std::size_t full_table = html_.find("<details>");
+  ASSERT_NE(changed_table, std::string::npos);
+  const std::string changed = html_.substr(changed_table, full_table - changed_table);
+  EXPECT_NE(changed.find("<code>sph.dx</code>"), std::string::npos);
+  EXPECT_NE(changed.find("<code>design.overturning_minimum</code>"), std::string::npos);
+  // At its default: only in the full list.
+  EXPECT_EQ(changed.find("<code>boundary.beta_max</code>"), std::string::npos);
+  EXPECT_NE(html_.find("<code>boundary.beta_max</code>", full_table), std::string::npos);
+}
+
+TEST_F(CaseReport, EveryImageAndLinkResolvesInsideTheFolder) {
+  const auto refs = testing::relative_references(html_);
+  EXPECT_GE(refs.size(), 10u);
+  for (const auto& r : refs) {
+    EXPECT_TRUE(fs::exists(folder_ / r)) << r;
+    EXPECT_EQ(r.find(".."), std::string::npos) << "leaves the folder: " << r;
+  }
+  EXPECT_TRUE(fs::exists(folder_ / "report.css"));
+}
+
+TEST_F(CaseReport, OpensInHeadlessChromiumWithoutErrors) {
+  const fs::path shot = fs::path(SPHWALL_TEST_OUTPUT_DIR) / "screenshots" / "case_report.png";
+  const auto browser = testing::load_in_chromium(folder_ / "report.html", shot);
+  ASSERT_TRUE(browser.ran) << browser.failure;
+  for (const auto& e : browser.errors) ADD_FAILURE() << e;
+  for (const auto& c : browser.console) ADD_FAILURE() << "console: " << c;
+  for (const auto& b : browser.broken_images) ADD_FAILURE() << "image did not load: " << b;
+  EXPECT_GE(browser.images, 6);  // the key panel and the plots
+  for (const auto& l : browser.links) EXPECT_TRUE(fs::exists(folder_ / l)) << l;
+  EXPECT_GT(fs::file_size(shot), 50'000u) << "screenshot: " << shot;
+  std::cout << "screenshot: " << shot.string() << "\n";
+}
+
+TEST(ReportCommand, RefusesAFolderThatIsNeitherARunNorASweep) {
+  const fs::path empty = testing::scratch_dir("report/empty");
+  fs::create_directories(empty);
+  const auto result = run_sphwall("report " + empty.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("holds neither a run (summary.json) nor a sweep"),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(empty / "report.html"));
+}
+
+}  // namespace
+}  // namespace sphwall

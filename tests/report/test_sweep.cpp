@@ -1,0 +1,175 @@
+// `sphwall sweep`: variants as run folders, a second run that skips finished variants, job
+// lists for Slurm and GNU parallel, the sweep report, and bad sweep files refused.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "browser_check.hpp"
+#include "report_checks.hpp"
+#include "run_command.hpp"
+
+namespace sphwall {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_sphwall;
+
+// A sweep of two stiffnesses of the tiny block, written beside a copy of its scene.
+fs::path write_sweep(const fs::path& dir, const std::string& values) {
+  fs::create_directories(dir);
+  fs::copy_file(testing::source_dir() / "tests" / "scenes" / "tiny_block.toml", dir / "block.toml",
+                fs::copy_options::overwrite_existing);
+  std::ofstream(dir / "stiffness.sweep.toml")
+      << "title = \"Block stiffness\"\n"
+         "base = \"block.toml\"\n"
+         "[[vary]]\n"
+         "key = \"materials.soil.youngs_modulus\"\n"
+         "label = \"E\"\n"
+         "values = " << values << "\n";
+  return dir / "stiffness.sweep.toml";
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(Sweep, SecondRunSkipsFinishedVariantsAndRunsOnlyNewOnes) {
+  const fs::path dir = testing::scratch_dir("sweep/rerun");
+  const fs::path sweep = write_sweep(dir, "[1.0e6, 2.0e6]");
+  const fs::path out = dir / "out";
+  const auto first = run_sphwall("sweep " + sweep.string() + " -o " + out.string() + " --jobs 2 --threads 1");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_EQ(count(first.output, "sweep: started "), 2u) << first.output;
+  const fs::path a = out / "youngs_modulus_1000000.0";
+  const fs::path b = out / "youngs_modulus_2000000.0";
+  for (const auto& v : {a, b}) {
+    const auto s = nlohmann::json::parse(testing::read_text(v / "summary.json"));
+    EXPECT_EQ(s["status"], "completed") << v;
+    EXPECT_TRUE(fs::exists(v / "report.html")) << v;
+    EXPECT_NE(testing::read_text(v / "report.html").find("href=\"../report.html\""),
+              std::string::npos);
+  }
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  const std::string summary_a = testing::read_text(a / "summary.json");
+  const auto written_a = fs::last_write_time(a / "summary.json");
+
+  const auto second = run_sphwall("sweep " + sweep.string() + " -o " + out.string() + " --jobs 2 --threads 1");
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_EQ(count(second.output, "already finished, skipped"), 2u) << second.output;
+  EXPECT_EQ(count(second.output, "sweep: started "), 0u) << second.output;
+  EXPECT_EQ(testing::read_text(a / "summary.json"), summary_a);
+  EXPECT_EQ(fs::last_write_time(a / "summary.json"), written_a);
+
+  // A third value: only it runs; the report lists all three.
+  write_sweep(dir, "[1.0e6, 2.0e6, 4.0e6]");
+  const auto third = run_sphwall("sweep " + sweep.string() + " -o " + out.string() + " --threads 1");
+  ASSERT_EQ(third.exit_code, 0) << third.output;
+  EXPECT_EQ(count(third.output, "already finished, skipped"), 2u) << third.output;
+  EXPECT_EQ(count(third.output, "sweep: started youngs_modulus_4000000.0"), 1u) << third.output;
+  EXPECT_EQ(count(testing::read_text(out / "report.html"), "/report.html\">youngs_modulus_"), 3u);
+}
+
+TEST(Sweep, AChangedBaseSceneRunsAgain) {
+  const fs::path dir = testing::scratch_dir("sweep/changed_base");
+  const fs::path sweep = write_sweep(dir, "[1.0e6]");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_sphwall("sweep " + sweep.string() + " -o " + out.string() + " --threads 1").exit_code, 0);
+  std::ofstream(dir / "block.toml", std::ios::app) << "\n[artificial_viscosity]\nalpha = 0.2\n";
+  const auto again = run_sphwall("sweep " + sweep.string() + " -o " + out.string() + " --threads 1");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(count(again.output, "already finished"), 0u) << again.output;
+  EXPECT_EQ(count(again.output, "sweep: started "), 1u) << again.output;
+}
+
+TEST(Sweep, ReportNumbersEqualTheVariantsFilesAndItOpensInChromium) {
+  const fs::path dir = testing::scratch_dir("sweep/report");
+  const fs::path sweep = write_sweep(dir, "[1.0e6, 3.0e6]");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_sphwall("sweep " + sweep.string() + " -o " + out.string() + " --jobs 2 --threads 1").exit_code, 0);
+  const std::string html = testing::read_text(out / "report.html");
+  int numbers = 0, values = 0;
+  for (const auto& p : testing::mismatched_cells(out, testing::report_cells(html), numbers, values))
+    ADD_FAILURE() << p;
+  EXPECT_GE(numbers, 2 * 5);  // swept value, particles, steps, times per variant
+  for (const auto& r : testing::relative_references(html)) EXPECT_TRUE(fs::exists(out / r)) << r;
+  EXPECT_NE(html.find("src=\"plots/kinetic_energy_overlay.png\""), std::string::npos);
+
+  const fs::path shot = fs::path(SPHWALL_TEST_OUTPUT_DIR) / "screenshots" / "sweep_report.png";
+  const auto browser = testing::load_in_chromium(out / "report.html", shot);
+  ASSERT_TRUE(browser.ran) << browser.failure;
+  for (const auto& e : browser.errors) ADD_FAILURE() << e;
+  for (const auto& c : browser.console) ADD_FAILURE() << "console: " << c;
+  for (const auto& b : browser.broken_images) ADD_FAILURE() << "image did not load: " << b;
+  EXPECT_GE(browser.images, 1);
+}
+
+TEST(Sweep, EmitsSlurmArrayAndParallelJobListsWithoutRunning) {
+  const fs::path dir = testing::scratch_dir("sweep/emit");
+  const fs::path sweep = write_sweep(dir, "[1.0e6, 2.0e6, 3.0e6]");
+  const auto parallel = run_sphwall("sweep " + sweep.string() + " -o " + (dir / "p").string() +
+                                    " --emit parallel --threads 1");
+  ASSERT_EQ(parallel.exit_code, 0) << parallel.output;
+  const std::string jobs = testing::read_text(dir / "p" / "jobs.txt");
+  EXPECT_EQ(count(jobs, "\n"), 3u) << jobs;
+  EXPECT_EQ(count(jobs, " run "), 3u) << jobs;
+  EXPECT_EQ(count(jobs, "--set materials.soil.youngs_modulus=2000000.0"), 1u) << jobs;
+  EXPECT_FALSE(fs::exists(dir / "p" / "youngs_modulus_1000000.0")) << "--emit must not run";
+
+  const auto slurm = run_sphwall("sweep " + sweep.string() + " -o " + (dir / "s").string() +
+                                 " --emit slurm --threads 2");
+  ASSERT_EQ(slurm.exit_code, 0) << slurm.output;
+  const std::string script = testing::read_text(dir / "s" / "sweep.slurm");
+  EXPECT_NE(script.find("#SBATCH --array=0-2"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --cpus-per-task=2"), std::string::npos) << script;
+  EXPECT_NE(script.find("${commands[$SLURM_ARRAY_TASK_ID]}"), std::string::npos) << script;
+  EXPECT_EQ(count(script, " run "), 3u) << script;
+  // The job list's commands are runnable as they are: run the first one here.
+  const std::string first_job = jobs.substr(0, jobs.find('\n'));
+  ASSERT_EQ(std::system(("OMP_NUM_THREADS=1 " + first_job + " > /dev/null 2>&1").c_str()), 0);
+  const auto after = run_sphwall("sweep " + sweep.string() + " -o " + (dir / "p").string() +
+                                 " --emit parallel --threads 1");
+  EXPECT_NE(after.output.find("2 of 3 variants to run"), std::string::npos) << after.output;
+}
+
+// tests/bad_sweeps: one mistake per file, with "# expect:" and "# at: line:column" headers.
+std::vector<std::string> bad_sweep_names() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(testing::source_dir() / "tests" / "bad_sweeps")) {
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string header_value(const fs::path& file, const std::string& tag) {
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(tag, 0) == 0) return line.substr(tag.size());
+  }
+  return {};
+}
+
+class BadSweep : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BadSweep, RefusedWithLocationAndNothingWritten) {
+  const fs::path file = testing::source_dir() / "tests" / "bad_sweeps" / (GetParam() + ".toml");
+  const std::string expect = header_value(file, "# expect: ");
+  const std::string at = header_value(file, "# at: ");
+  ASSERT_FALSE(expect.empty() || at.empty()) << "missing '# expect:' or '# at:' line";
+  const fs::path out = testing::scratch_dir("bad_sweeps/" + GetParam());
+  const auto result = run_sphwall("sweep " + file.string() + " -o " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(expect), std::string::npos) << result.output;
+  const std::string location = file.string() + ":" + at + ": error: ";
+  EXPECT_NE(result.output.find(location), std::string::npos)
+      << "expected '" << location << "' in:\n" << result.output;
+  EXPECT_FALSE(fs::exists(out)) << "a refused sweep must leave no folder";
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadSweep, ::testing::ValuesIn(bad_sweep_names()));
+
+}  // namespace
+}  // namespace sphwall
