@@ -98,14 +98,15 @@ void ChartPlotter::plot(const LineChart& chart, const std::filesystem::path& png
   xy->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
   xy->SetShowLegend(!chart.reference.empty() || !chart.more_lines.empty());
   const auto table = line_table(chart.x_title, chart.y_title, chart.x, chart.y);
-  vtkPlot* line = xy->AddPlot(chart.point_markers ? vtkChart::POINTS : vtkChart::LINE);
+  vtkPlot* line = xy->AddPlot(vtkChart::LINE);
   line->SetInputData(table, 0, 1);
   line->SetColor(kLineColour[0], kLineColour[1], kLineColour[2], kLineColour[3]);
   line->SetWidth(kLineWidth);
   line->SetLabel(chart.label);
-  if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
+  // A line plot is a point plot joined up: markers on its points where they are few.
+  if (auto* points = vtkPlotPoints::SafeDownCast(line); points && chart.point_markers) {
     points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-    points->SetMarkerSize(3.0f * kLineWidth);
+    points->SetMarkerSize(5.0f * kLineWidth);
   }
   std::vector<double> all_x = chart.x, all_y = chart.y;
   std::vector<vtkSmartPointer<vtkTable>> more_tables;

@@ -1,5 +1,7 @@
 #include "report/sweep_plots.hpp"
 
+#include <algorithm>
+
 #include "render/chart_plotter.hpp"
 #include "render/input_error.hpp"
 #include "render/series_table.hpp"
@@ -68,15 +70,20 @@ bool trend_chart(const std::vector<SweepRun>& runs, const Trend& tr, const std::
   chart.y_title = tr.axis;
   chart.point_markers = true;
   chart.reference_label = "published";
+  std::vector<std::pair<double, double>> points;
   for (const auto& run : runs) {
     if (run.summary.is_null() || !run.swept_value) continue;
     if (const auto v = number_at(run.summary, tr.ours)) {
-      chart.x.push_back(*run.swept_value);
-      chart.y.push_back(*v * tr.factor);
+      points.emplace_back(*run.swept_value, *v * tr.factor);
     }
     if (const auto p = number_at(run.summary, tr.paper)) {
       chart.reference.emplace_back(*run.swept_value, *p);
     }
+  }
+  std::sort(points.begin(), points.end());  // joined in the order of the swept value
+  for (const auto& [x, y] : points) {
+    chart.x.push_back(x);
+    chart.y.push_back(y);
   }
   return !chart.x.empty();
 }

@@ -52,7 +52,10 @@ std::vector<VariantOutcome> run_variants_locally(const std::vector<const Variant
       const Variant& v = *variants[next];
       const fs::path log = sweep_folder / "logs" / (v.name + ".log");
       running[spawn_variant(variant_arguments(v, sweep_folder, threads), log)] = {next, Clock::now()};
-      if (!quiet) fmt::print("sweep: started {} ({} of {})\n", v.name, next + 1, variants.size());
+      if (!quiet) {
+        fmt::print("sweep: started {} ({} of {})\n", v.name, next + 1, variants.size());
+        std::fflush(stdout);
+      }
       ++next;
     }
     int status = 0;

@@ -2,7 +2,14 @@
 
 namespace sphwall {
 
-std::filesystem::path own_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
+std::filesystem::path own_executable() {
+  // A rebuilt executable replaces the file this process runs from; the link then names the
+  // path with " (deleted)" appended, and the path holds the new build.
+  std::string path = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string deleted = " (deleted)";
+  if (path.ends_with(deleted)) path.erase(path.size() - deleted.size());
+  return path;
+}
 
 std::vector<std::string> variant_arguments(const Variant& variant,
                                            const std::filesystem::path& sweep_folder, int threads) {
@@ -37,7 +44,10 @@ std::string shell_quote(const std::string& word) {
 
 std::string shell_command(const std::vector<std::string>& arguments) {
   std::string line;
-  for (const auto& a : arguments) line += (line.empty() ? "" : " ") + shell_quote(a);
+  for (const auto& a : arguments) {
+    if (!line.empty()) line += ' ';
+    line += shell_quote(a);
+  }
   return line;
 }
 
