@@ -72,6 +72,32 @@ TEST(Sweep, SecondRunSkipsFinishedVariantsAndRunsOnlyNewOnes) {
   EXPECT_EQ(count(testing::read_text(out / "report.html"), "/report.html\">youngs_modulus_"), 3u);
 }
 
+TEST(Sweep, ProductOfSceneFilesAndAValueRunsEveryCombination) {
+  const fs::path dir = testing::scratch_dir("sweep/product");
+  write_sweep(dir, "[1.0e6]");
+  fs::copy_file(dir / "block.toml", dir / "other_block.toml");
+  std::ofstream(dir / "product.sweep.toml") << "base = \"block.toml\"\n"
+                                               "[[vary]]\nkey = \"scene\"\n"
+                                               "values = [\"block.toml\", \"other_block.toml\"]\n"
+                                               "[[vary]]\nkey = \"time.end\"\n"
+                                               "values = [0.005, 0.01]\n";
+  const fs::path out = dir / "out";
+  const auto result = run_sphwall("sweep " + (dir / "product.sweep.toml").string() + " -o " +
+                                  out.string() + " --jobs 2 --threads 1");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  for (const char* name : {"block__end_0.005", "block__end_0.01", "other_block__end_0.005",
+                           "other_block__end_0.01"}) {
+    ASSERT_TRUE(fs::exists(out / name / "summary.json")) << name << "\n" << result.output;
+    const auto s = nlohmann::json::parse(testing::read_text(out / name / "summary.json"));
+    const double end = std::string(name).ends_with("0.005") ? 0.005 : 0.01;
+    EXPECT_NEAR(s["simulated_time"].get<double>(), end, 1e-9) << name;
+  }
+  const auto manifest = nlohmann::json::parse(testing::read_text(out / "sweep.json"));
+  EXPECT_EQ(manifest["variants"].size(), 4u);
+  EXPECT_EQ(manifest["variants"][1]["values"][0], "block.toml");
+  EXPECT_EQ(manifest["variants"][1]["values"][1], 0.01);
+}
+
 TEST(Sweep, AChangedBaseSceneRunsAgain) {
   const fs::path dir = testing::scratch_dir("sweep/changed_base");
   const fs::path sweep = write_sweep(dir, "[1.0e6]");
