@@ -4,6 +4,7 @@ add_library(sphwall_solver STATIC
   bodies/wall_geometry.cpp
   core/kernel.cpp
   core/neighbour_grid.cpp
+  core/verlet_search.cpp
   core/particles.cpp
   materials/drucker_prager.cpp
   materials/linear_elastic.cpp

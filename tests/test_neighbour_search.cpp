@@ -20,6 +20,7 @@ TEST(NeighbourSearch, MatchesBruteForceOnRandomParticles) {
   CellGrid grid(Box{{-0.3, 0.1}, {0.7, 0.5}}, kernel.support_radius());
   grid.build(x);
   NeighbourLists lists;
+  lists.with_kernel_values = true;
   build_neighbour_lists(x, soil, grid, kernel, lists);
 
   const double r2 = kernel.support_radius() * kernel.support_radius();
@@ -31,11 +32,13 @@ TEST(NeighbourSearch, MatchesBruteForceOnRandomParticles) {
       (j < soil ? inner : boundary).insert(static_cast<int>(j));
     }
     std::set<int> found_inner, found_boundary;
+    std::size_t k = lists.inner.begin_index(i);
     for (const auto& e : lists.inner.row(i)) {
       found_inner.insert(e.j);
       const Vec2 xij = x[i] - x[e.j];
-      EXPECT_DOUBLE_EQ(e.w, kernel.value(xij.norm()));
-      EXPECT_NEAR((e.grad - xij / xij.norm() * kernel.derivative(xij.norm())).norm(), 0.0, 1e-9);
+      EXPECT_DOUBLE_EQ(lists.inner.value(k++), kernel.value(xij.norm()));
+      EXPECT_NEAR((e.grad(xij) - xij / xij.norm() * kernel.derivative(xij.norm())).norm(), 0.0,
+                  1e-9);
     }
     for (const auto& e : lists.boundary.row(i)) found_boundary.insert(e.j);
     EXPECT_EQ(found_inner, inner) << "particle " << i;

@@ -21,6 +21,9 @@ class Kernel {
   virtual double value(double r) const = 0;
   // dW/dr; the gradient is ∇_i W_ij = (x_ij / r) dW/dr.
   virtual double derivative(double r) const = 0;
+  // W and dW/dr at n distances, one virtual call for a whole neighbour row; the values are
+  // exactly those of value() and derivative().
+  virtual void evaluate(const double* r, std::size_t n, double* w, double* dwdr) const = 0;
 
  protected:
   double h_;
@@ -33,9 +36,11 @@ class CubicSplineKernel final : public Kernel {
   std::string_view name() const override { return "cubic_spline"; }
   double value(double r) const override;
   double derivative(double r) const override;
+  void evaluate(const double* r, std::size_t n, double* w, double* dwdr) const override;
 
  private:
   double alpha_;
+  double inverse_h_;
 };
 
 // Wendland C2 (Wendland 1995), support 2h: W = α (1 − q/2)⁴ (2q + 1), α = 7/(4πh²).
@@ -45,9 +50,11 @@ class WendlandC2Kernel final : public Kernel {
   std::string_view name() const override { return "wendland_c2"; }
   double value(double r) const override;
   double derivative(double r) const override;
+  void evaluate(const double* r, std::size_t n, double* w, double* dwdr) const override;
 
  private:
   double alpha_;
+  double inverse_h_;
 };
 
 const std::vector<std::string>& kernel_names();

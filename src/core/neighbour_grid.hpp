@@ -41,6 +41,10 @@ class CellGrid {
   }
 
   int cell_count() const { return nx_ * ny_; }
+  double cell_size() const { return cell_size_; }
+  // Particle indices ordered by cell (row-major), within a cell by index.
+  const std::vector<int>& sorted() const { return sorted_; }
+  std::size_t memory_bytes() const;
 
  private:
   int cell_x(double x) const;
@@ -55,13 +59,21 @@ class CellGrid {
   std::vector<int> cell_of_;
 };
 
+// One pair (i, j) of a row of particle i. The gradient is stored as the scalar F_ij with
+// ∇_i W_ij = x_ij F_ij, F_ij = (dW/dr)/r (0 at r = 0): 16 bytes a pair instead of 32, and the
+// effects, which read x_j anyway, get bit for bit the gradient x_ij (dW/dr / r).
 struct NeighbourEntry {
   int j;
-  double w;   // W(r_ij, h)
-  Vec2 grad;  // ∇_i W_ij
+  double grad_factor;  // F_ij = (dW/dr)(r_ij) / r_ij
+  // ∇_i W_ij from x_ij = x_i − x_j.
+  Vec2 grad(const Vec2& xij) const { return xij * grad_factor; }
 };
 
-// Compressed rows: neighbours of particle i are entries_[offsets_[i] .. offsets_[i+1]).
+// Rows: neighbours of particle i are entries_[offsets_[i] .. ends_[i]); a row may have room
+// to spare up to offsets_[i+1] (the Verlet search sizes rows by its candidates so that it
+// fills them in one pass).
+// values_ holds W_ij for entry k at values_[k], filled only when the lists ask for kernel
+// values (NeighbourLists::with_kernel_values: only the artificial stress reads W itself).
 class NeighbourRows {
  public:
   struct Span {
@@ -72,19 +84,35 @@ class NeighbourRows {
     std::size_t size() const { return static_cast<std::size_t>(last - first); }
   };
   Span row(std::size_t i) const {
-    return {entries_.data() + offsets_[i], entries_.data() + offsets_[i + 1]};
+    return {entries_.data() + offsets_[i], entries_.data() + ends_[i]};
   }
   std::size_t begin_index(std::size_t i) const { return offsets_[i]; }
+  // Entries including spare room: arrays indexed like entries_ have this size.
   std::size_t total() const { return entries_.size(); }
+  double value(std::size_t k) const { return values_[k]; }
+  // Pairs held (entries without the spare room).
+  std::size_t size_used() const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < ends_.size(); ++i) n += ends_[i] - offsets_[i];
+    return n;
+  }
+  std::size_t memory_bytes() const {
+    return (offsets_.capacity() + ends_.capacity()) * sizeof(std::size_t) +
+           entries_.capacity() * sizeof(NeighbourEntry) + values_.capacity() * sizeof(double);
+  }
 
   std::vector<std::size_t> offsets_;
+  std::vector<std::size_t> ends_;
   std::vector<NeighbourEntry> entries_;
+  std::vector<double> values_;
 };
 
 // For every soil particle i: its soil neighbours (inner) and its dummy-boundary neighbours.
 struct NeighbourLists {
   NeighbourRows inner;
   NeighbourRows boundary;
+  bool with_kernel_values = false;  // also fill NeighbourRows::values_ (W_ij)
+  std::size_t memory_bytes() const { return inner.memory_bytes() + boundary.memory_bytes(); }
 };
 
 // Builds both lists for particles [0, soil_count) against all particles within the support.

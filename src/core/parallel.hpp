@@ -13,4 +13,18 @@ void for_each_particle(std::size_t count, Body&& body) {
   for (long i = 0; i < n; ++i) body(static_cast<std::size_t>(i));
 }
 
+// Runs body(i) for every particle and returns the largest value it returned (0 if none). The
+// maximum does not depend on the order of evaluation, so neither on the thread count.
+template <class Body>
+double max_over_particles(std::size_t count, Body&& body) {
+  const long n = static_cast<long>(count);
+  double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (long i = 0; i < n; ++i) {
+    const double v = body(static_cast<std::size_t>(i));
+    largest = v > largest ? v : largest;
+  }
+  return largest;
+}
+
 }  // namespace sphwall

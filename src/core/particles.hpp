@@ -22,6 +22,11 @@ struct ParticleSet {
   std::vector<double> density;
   std::vector<int> body_id;  // index into the scene's bodies (regions, boundaries)
 
+  // Id (creation order) of the soil particle stored at slot i, sized soil_count(). The time
+  // loop reorders soil particles by cell for memory locality; outputs are written in id order.
+  // Boundary particles are never reordered: their id is their slot.
+  std::vector<int> soil_id;
+
   // Soil only (sized soil_count()).
   std::vector<Vec2> acceleration;
   std::vector<double> density_rate;
@@ -49,7 +54,21 @@ struct ParticleSet {
   void add_boundary(const Vec2& x, double mass, double density, int body, const Vec2& normal,
                     double depth, const Mat2& reflection, SlipCondition slip);
 
+  // Moves the soil particle at slot order[k] to slot k in every array that holds soil
+  // particles; order is a permutation of [0, soil_count()).
+  void permute_soil(const std::vector<int>& order);
+  // Slot of each particle id: slot_of[id] (soil ids through soil_id, boundaries their own).
+  std::vector<std::size_t> slots_by_id() const;
+  // Gives back the spare capacity that appending left in the arrays.
+  void shrink_to_fit();
+  // Bytes held by the arrays (capacity), for the memory figures of the benchmark.
+  std::size_t memory_bytes() const;
+
  private:
+  // Calls f(array) for every per-particle array (self is *this, const or not).
+  template <class Self, class F>
+  static void visit_arrays(Self& self, F&& f);
+
   std::size_t soil_count_ = 0;
 };
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "core/parallel.hpp"
 #include "integrators/numerical_failure.hpp"
 
@@ -9,18 +11,10 @@ namespace sphwall {
 
 namespace {
 
-class ScopedTimer {
- public:
-  explicit ScopedTimer(PhaseTimer& t) : t_(t), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    t_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    ++t_.calls;
-  }
-
- private:
-  PhaseTimer& t_;
-  std::chrono::steady_clock::time_point start_;
-};
+// Verlet skin s = 0.3 h: candidates reach 2.3 h, 1.32× the pairs of the support, and a rebuild
+// is needed only after particles moved 0.15 h (a few hundred steps of quiet soil, some tens in
+// a fast collapse at CFL 0.2).
+constexpr double kNeighbourSkinOverH = 0.3;
 
 }  // namespace
 
@@ -31,9 +25,12 @@ TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>
       materials_(std::move(materials)),
       effects_(std::move(effects)),
       kernel_(std::move(kernel)),
-      grid_(grid_box, kernel_->support_radius()),
+      search_(grid_box, kernel_->support_radius(), kNeighbourSkinOverH * kernel_->smoothing_length()),
       cfl_(cfl) {
-  for (const auto& e : effects_) timers_.push_back({std::string(e.effect->name()), e.reason});
+  for (const auto& e : effects_) {
+    timers_.push_back({std::string(e.effect->name()), e.reason});
+    neighbours_.with_kernel_values = neighbours_.with_kernel_values || e.effect->reads_kernel_values();
+  }
   neighbour_timer_ = timers_.size();
   timers_.push_back({"neighbour_search", "core"});
   stress_timer_ = timers_.size();
@@ -63,8 +60,11 @@ void TimeLoop::run_phase(Phase phase, StepContext& ctx) {
 
 void TimeLoop::neighbour_search() {
   ScopedTimer timer(timers_[neighbour_timer_]);
-  grid_.build(particles_.position);
-  build_neighbour_lists(particles_.position, particles_.soil_count(), grid_, *kernel_, neighbours_);
+  if (search_.needs_rebuild(particles_)) {
+    const std::vector<int> order = search_.rebuild(particles_);
+    for (auto& e : effects_) e.effect->reorder_soil(order);
+  }
+  search_.refresh(particles_, *kernel_, neighbours_);
   boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
 }
 
@@ -82,6 +82,7 @@ void TimeLoop::initialise() {
   StepContext ctx = context(0.0);
   run_phase(Phase::Prepare, ctx);
   compute_forces(ctx);
+  ScopedTimer timer(timers_[integration_timer_]);
   scan_ = scan_particles(particles_);
 }
 
@@ -102,13 +103,15 @@ void TimeLoop::step(double max_dt) {
   {
     ScopedTimer timer(timers_[integration_timer_]);
     dt = std::min(stable_time_step(scan_, h, cfl_), max_dt);
-    for_each_particle(p.soil_count(), [&](std::size_t i) {
+    const double max_speed2 = max_over_particles(p.soil_count(), [&](std::size_t i) {
       p.velocity[i] += 0.5 * dt * p.acceleration[i];
       p.position[i] += dt * p.velocity[i];
       p.density_rate[i] = 0.0;
       p.strain_rate[i].setZero();
       p.spin[i] = 0.0;
+      return p.velocity[i].squaredNorm();
     });
+    search_.add_soil_travel(dt * std::sqrt(max_speed2));
   }
   {
     StepContext before = context(dt);
@@ -135,11 +138,16 @@ void TimeLoop::step(double max_dt) {
   ++steps_;
   last_dt_ = dt;
   if (scan_.bad_particle) {
-    throw NumericalFailure(steps_, time_, *scan_.bad_particle, "non-finite " + scan_.bad_quantity,
+    throw NumericalFailure(steps_, time_, static_cast<std::size_t>(p.soil_id[*scan_.bad_particle]), "non-finite " + scan_.bad_quantity,
                            fmt::format("time step too large for the stiffness (c = {:.3g} m/s, "
                                        "dt = {:.3g} s): lower time.cfl",
                                        scan_.max_sound_speed, dt));
   }
+}
+
+std::size_t TimeLoop::memory_bytes() const {
+  return particles_.memory_bytes() + neighbours_.memory_bytes() + search_.memory_bytes() +
+         boundary_pair_velocity_.capacity() * sizeof(Vec2);
 }
 
 }  // namespace sphwall

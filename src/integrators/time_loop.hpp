@@ -4,6 +4,8 @@
 //   2. kick  v += ½Δt a                       6. ρ += Δt dρ/dt, σ ← material update
 //   3. drift x += Δt v                        7. Forces phase: a
 //   4. neighbour search, Prepare phase        8. kick  v += ½Δt a
+// The neighbour search reorders the soil particles by cell when it rebuilds (verlet_search);
+// effects that keep per-particle state between steps are told through Effect::reorder_soil.
 // Rigid bodies take part in the kicks (Kick phase) and the drift (Drift phase).
 #pragma once
 
@@ -15,18 +17,13 @@
 #include "core/kernel.hpp"
 #include "core/neighbour_grid.hpp"
 #include "core/particles.hpp"
+#include "core/verlet_search.hpp"
+#include "integrators/phase_timer.hpp"
 #include "integrators/step_size.hpp"
 #include "materials/material.hpp"
 #include "physics/effect_registry.hpp"
 
 namespace sphwall {
-
-struct PhaseTimer {
-  std::string name;
-  std::string reason;
-  double seconds = 0.0;
-  std::size_t calls = 0;
-};
 
 class TimeLoop {
  public:
@@ -45,6 +42,9 @@ class TimeLoop {
   const ParticleScan& last_scan() const { return scan_; }
   const Kernel& kernel() const { return *kernel_; }
   const NeighbourLists& neighbours() const { return neighbours_; }
+  const VerletNeighbourSearch& search() const { return search_; }
+  // Bytes held by the particle arrays, neighbour lists and search structures.
+  std::size_t memory_bytes() const;
   const std::vector<ActiveEffect>& effects() const { return effects_; }
   // Effect timers plus the solver's own phases (neighbour search, stress update, integration).
   const std::vector<PhaseTimer>& timers() const { return timers_; }
@@ -60,7 +60,7 @@ class TimeLoop {
   std::vector<std::unique_ptr<Material>> materials_;
   std::vector<ActiveEffect> effects_;
   std::unique_ptr<Kernel> kernel_;
-  CellGrid grid_;
+  VerletNeighbourSearch search_;
   NeighbourLists neighbours_;
   std::vector<Vec2> boundary_pair_velocity_;
   double cfl_;

@@ -21,10 +21,15 @@ namespace sphwall {
 
 void write_vtu(const std::filesystem::path& path, const ParticleSet& p, double time) {
   const auto n = static_cast<vtkIdType>(p.size());
+  // Point k is particle id k, wherever the solver stores it now.
+  const std::vector<std::size_t> slot = p.slots_by_id();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i) points->SetPoint(i, p.position[i].x(), p.position[i].y(), 0.0);
+  for (vtkIdType k = 0; k < n; ++k) {
+    const Vec2& x = p.position[slot[k]];
+    points->SetPoint(k, x.x(), x.y(), 0.0);
+  }
 
   vtkNew<vtkUnstructuredGrid> grid;
   grid->SetPoints(points);
@@ -43,9 +48,9 @@ void write_vtu(const std::filesystem::path& path, const ParticleSet& p, double t
     array->SetName(field.name.c_str());
     array->SetNumberOfComponents(field.components);
     array->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i) {
-      field.get(static_cast<std::size_t>(i), value);
-      array->SetTuple(i, value);
+    for (vtkIdType k = 0; k < n; ++k) {
+      field.get(slot[k], value);
+      array->SetTuple(k, value);
     }
     grid->GetPointData()->AddArray(array);
   }

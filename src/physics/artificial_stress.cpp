@@ -33,15 +33,19 @@ void ArtificialStress::add_forces(StepContext& ctx) {
   const std::size_t first_dummy = p.soil_count();
   for_each_particle(p.soil_count(), [&](std::size_t i) {
     Vec2 a = Vec2::Zero();
-    for (const auto& e : ctx.neighbours.inner.row(i)) {
-      const double f = std::pow(e.w * inverse_reference_, exponent_);
-      a += p.mass[e.j] * f * ((r_[i] + r_[e.j]) * e.grad);
+    const auto& inner = ctx.neighbours.inner;
+    std::size_t k = inner.begin_index(i);
+    for (const auto& e : inner.row(i)) {
+      const double f = std::pow(inner.value(k++) * inverse_reference_, exponent_);
+      a += p.mass[e.j] * f * ((r_[i] + r_[e.j]) * e.grad(p.position[i] - p.position[e.j]));
     }
-    for (const auto& e : ctx.neighbours.boundary.row(i)) {
+    const auto& boundary = ctx.neighbours.boundary;
+    k = boundary.begin_index(i);
+    for (const auto& e : boundary.row(i)) {
       const std::size_t b = static_cast<std::size_t>(e.j) - first_dummy;
       const Mat2 rb = dummy_stress(r_[i], p.boundary_reflection[b], p.boundary_slip[b]);
-      const double f = std::pow(e.w * inverse_reference_, exponent_);
-      a += p.mass[i] * f * ((r_[i] + rb) * e.grad);
+      const double f = std::pow(boundary.value(k++) * inverse_reference_, exponent_);
+      a += p.mass[i] * f * ((r_[i] + rb) * e.grad(p.position[i] - p.position[e.j]));
     }
     p.acceleration[i] += a;
   });

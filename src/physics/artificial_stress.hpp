@@ -19,6 +19,7 @@ class ArtificialStress final : public Effect {
   std::string_view name() const override { return "artificial_stress"; }
   bool uses(Phase p) const override { return p == Phase::Forces; }
   void add_forces(StepContext& ctx) override;
+  bool reads_kernel_values() const override { return true; }  // f_ij = (W_ij / W(Δd))ⁿ
 
   // R_i for one stress state (exposed for tests), paper eqs. 12–16.
   Mat2 artificial_stress(const Mat2& sigma, double density) const;

@@ -9,13 +9,15 @@ void Continuity::add_rates(StepContext& ctx) {
   for_each_particle(p.soil_count(), [&](std::size_t i) {
     double rate = 0.0;
     for (const auto& e : ctx.neighbours.inner.row(i)) {
-      rate += p.mass[e.j] * (p.velocity[i] - p.velocity[e.j]).dot(e.grad);
+      const Vec2 grad = e.grad(p.position[i] - p.position[e.j]);
+      rate += p.mass[e.j] * (p.velocity[i] - p.velocity[e.j]).dot(grad);
     }
     // Dummy partners mirror the soil particle's mass (physics.md §5).
     const std::size_t first = ctx.neighbours.boundary.begin_index(i);
     std::size_t k = first;
     for (const auto& e : ctx.neighbours.boundary.row(i)) {
-      rate += p.mass[i] * (p.velocity[i] - ctx.boundary_pair_velocity[k++]).dot(e.grad);
+      const Vec2 grad = e.grad(p.position[i] - p.position[e.j]);
+      rate += p.mass[i] * (p.velocity[i] - ctx.boundary_pair_velocity[k++]).dot(grad);
     }
     p.density_rate[i] += rate;
   });

@@ -37,11 +37,17 @@ class Effect {
   virtual ~Effect() = default;
   virtual std::string_view name() const = 0;
   virtual bool uses(Phase phase) const = 0;
+  // Whether the effect reads W_ij itself (NeighbourRows::value), not only ∇W: the lists then
+  // hold kernel values too.
+  virtual bool reads_kernel_values() const { return false; }
   virtual void prepare(StepContext&) {}
   virtual void add_rates(StepContext&) {}
   virtual void add_forces(StepContext&) {}
   virtual void kick(StepContext&, double /*half_dt*/) {}
   virtual void drift(StepContext&, double /*dt*/) {}
+  // The soil particles were reordered (slot k now holds the one that was at order[k]): an
+  // effect that keeps per-soil-particle state from one step to the next permutes it here.
+  virtual void reorder_soil(const std::vector<int>& /*order*/) {}
   // Columns this effect adds to the time series, and their values now.
   virtual std::vector<SeriesColumn> series_columns() const { return {}; }
   virtual void append_series(std::vector<double>& /*row*/) const {}

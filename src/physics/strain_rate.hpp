@@ -12,6 +12,9 @@ class StrainRate final : public Effect {
   std::string_view name() const override { return "strain_rate"; }
   bool uses(Phase p) const override { return p == Phase::Rates; }
   void add_rates(StepContext& ctx) override;
+
+ private:
+  std::vector<double> volume_;  // m_i/ρ_i, scratch of one call
 };
 
 }  // namespace sphwall

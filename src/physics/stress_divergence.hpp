@@ -13,6 +13,9 @@ class StressDivergence final : public Effect {
   std::string_view name() const override { return "stress_divergence"; }
   bool uses(Phase p) const override { return p == Phase::Forces; }
   void add_forces(StepContext& ctx) override;
+
+ private:
+  std::vector<Mat2> stress_over_density2_;  // σ_i/ρ_i², scratch of one call
 };
 
 }  // namespace sphwall

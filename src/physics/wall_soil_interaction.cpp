@@ -36,12 +36,13 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
       const std::size_t b = static_cast<std::size_t>(e.j) - n;
       const Mat2 sb = dummy_stress(si, p.boundary_reflection[b], p.boundary_slip[b]);
       // Pair force on soil particle i from dummy B (m_B = m_i, ρ_B = ρ_i): m_i a_iB.
-      Vec2 f = p.mass[i] * p.mass[i] * (si + sb) * e.grad;
+      const Vec2 xij = p.position[i] - p.position[e.j];
+      const Vec2 grad = e.grad(xij);
+      Vec2 f = p.mass[i] * p.mass[i] * (si + sb) * grad;
       if (viscosity_) {
         f -= p.mass[i] * p.mass[i] *
-             viscosity_->pi(p.position[i] - p.position[e.j], p.velocity[i] - v_dummy,
-                            p.sound_speed[i], p.density[i], h) *
-             e.grad;
+             viscosity_->pi(xij, p.velocity[i] - v_dummy, p.sound_speed[i], p.density[i], h) *
+             grad;
       }
       on_soil += f;
       force_[i] -= f;

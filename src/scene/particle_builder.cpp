@@ -117,6 +117,7 @@ ParticleSet build_particles(const Scene& scene,
     ++body;
   }
   if (!errors.empty()) throw SceneError(errors);
+  p.shrink_to_fit();
   return p;
 }
 

@@ -1,0 +1,132 @@
+#include "core/verlet_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sphwall {
+
+VerletNeighbourSearch::VerletNeighbourSearch(const Box& domain, double support, double skin)
+    : grid_(domain, support + skin), support_(support), skin_(skin) {}
+
+bool VerletNeighbourSearch::needs_rebuild(const ParticleSet& p) const {
+  if (!built_) return true;
+  const std::size_t soil = p.soil_count();
+  const long n = static_cast<long>(p.boundary_count());
+  double d2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : d2)
+  for (long b = 0; b < n; ++b) {
+    d2 = std::max(d2, (p.position[soil + b] - boundary_at_rebuild_[b]).squaredNorm());
+  }
+  return soil_travel_ + std::max(soil_travel_, std::sqrt(d2)) > skin_;
+}
+
+std::vector<int> VerletNeighbourSearch::rebuild(ParticleSet& p) {
+  const std::size_t soil = p.soil_count();
+  grid_.build(p.position);
+  // The soil particles in cell order: a stable counting sort, so the order depends on the
+  // positions alone (not on the thread count).
+  std::vector<int> order;
+  order.reserve(soil);
+  for (int i : grid_.sorted()) {
+    if (static_cast<std::size_t>(i) < soil) order.push_back(i);
+  }
+  p.permute_soil(order);
+  grid_.build(p.position);
+  find_candidates(p, true, inner_);
+  find_candidates(p, false, boundary_);
+  boundary_at_rebuild_.assign(p.position.begin() + static_cast<long>(soil), p.position.end());
+  soil_travel_ = 0.0;
+  built_ = true;
+  ++rebuilds_;
+  return order;
+}
+
+// Two passes over the cells (count, then fill) so rows are written without locks and in a
+// fixed order: the candidates do not depend on the number of threads.
+void VerletNeighbourSearch::find_candidates(const ParticleSet& p, bool soil_partners,
+                                            CandidateRows& rows) const {
+  const std::vector<Vec2>& x = p.position;
+  const std::size_t soil = p.soil_count();
+  const double reach = support_ + skin_;
+  const double reach2 = reach * reach;
+  const auto n = static_cast<long>(soil);
+  auto accept = [&](long i, int j) {
+    if (j == i) return false;
+    if ((static_cast<std::size_t>(j) < soil) != soil_partners) return false;
+    return (x[i] - x[j]).squaredNorm() < reach2;
+  };
+  rows.offsets.assign(soil + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    std::size_t count = 0;
+    grid_.for_each_candidate(x[i], [&](int j) { count += accept(i, j) ? 1 : 0; });
+    rows.offsets[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < soil; ++i) rows.offsets[i + 1] += rows.offsets[i];
+  rows.partners.resize(rows.offsets[soil]);
+  rows.partners.shrink_to_fit();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    std::size_t k = rows.offsets[i];
+    grid_.for_each_candidate(x[i], [&](int j) {
+      if (accept(i, j)) rows.partners[k++] = j;
+    });
+  }
+}
+
+void VerletNeighbourSearch::refresh(const ParticleSet& p, const Kernel& kernel,
+                                    NeighbourLists& out) const {
+  refresh_rows(p, kernel, inner_, out.with_kernel_values, out.inner);
+  refresh_rows(p, kernel, boundary_, out.with_kernel_values, out.boundary);
+}
+
+void VerletNeighbourSearch::refresh_rows(const ParticleSet& p, const Kernel& kernel,
+                                         const CandidateRows& candidates, bool with_values,
+                                         NeighbourRows& rows) const {
+  const std::vector<Vec2>& x = p.position;
+  const std::size_t soil = p.soil_count();
+  const double support2 = support_ * support_;
+  const auto n = static_cast<long>(soil);
+  // Each row has room for all its candidates: filled in one pass, without counting first.
+  rows.offsets_ = candidates.offsets;
+  rows.ends_.resize(soil);
+  rows.entries_.resize(candidates.partners.size());
+  rows.values_.resize(with_values ? rows.entries_.size() : 0);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    // The accepted pairs of a row are evaluated in batches: one kernel call per batch.
+    constexpr std::size_t kBatch = 64;
+    int partner[kBatch];
+    double r[kBatch], w[kBatch], dwdr[kBatch];
+    std::size_t k = rows.offsets_[i];
+    std::size_t filled = 0;
+    auto flush = [&] {
+      kernel.evaluate(r, filled, w, dwdr);
+      for (std::size_t b = 0; b < filled; ++b) {
+        if (with_values) rows.values_[k] = w[b];
+        rows.entries_[k++] = NeighbourEntry{partner[b], r[b] > 0.0 ? dwdr[b] / r[b] : 0.0};
+      }
+      filled = 0;
+    };
+    for (std::size_t c = candidates.offsets[i]; c < candidates.offsets[i + 1]; ++c) {
+      const int j = candidates.partners[c];
+      const double r2 = (x[i] - x[j]).squaredNorm();
+      if (r2 >= support2) continue;
+      partner[filled] = j;
+      r[filled] = std::sqrt(r2);
+      if (++filled == kBatch) flush();
+    }
+    if (filled > 0) flush();
+    rows.ends_[i] = k;
+  }
+}
+
+std::size_t VerletNeighbourSearch::memory_bytes() const {
+  auto rows = [](const CandidateRows& c) {
+    return c.offsets.capacity() * sizeof(std::size_t) + c.partners.capacity() * sizeof(int);
+  };
+  return grid_.memory_bytes() + rows(inner_) + rows(boundary_) +
+         boundary_at_rebuild_.capacity() * sizeof(Vec2);
+}
+
+}  // namespace sphwall
