@@ -19,6 +19,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(sphwall_render STATIC
   animation.cpp
   chart_plotter.cpp
+  study_plot.cpp
   colour_map.cpp
   compare_command.cpp
   frame_progress.cpp

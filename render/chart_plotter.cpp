@@ -116,8 +116,21 @@ void ChartPlotter::plot(const LineChart& chart, const std::filesystem::path& png
   }
   style_axis(xy->GetAxis(vtkAxis::BOTTOM), chart.x_title, font_size_);
   style_axis(xy->GetAxis(vtkAxis::LEFT), chart.y_title, font_size_);
-  set_round_ticks(xy->GetAxis(vtkAxis::BOTTOM), all_x);
-  set_round_ticks(xy->GetAxis(vtkAxis::LEFT), all_y);
+  if (chart.log_axes) {
+    for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+      xy->GetAxis(a)->SetLogScale(true);
+      xy->GetAxis(a)->SetNotation(vtkAxis::SCIENTIFIC_NOTATION);
+      xy->GetAxis(a)->SetPrecision(1);
+    }
+    // Markers on the line: each point is one run.
+    if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
+      points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+      points->SetMarkerSize(3.0f * kLineWidth);
+    }
+  } else {
+    set_round_ticks(xy->GetAxis(vtkAxis::BOTTOM), all_x);
+    set_round_ticks(xy->GetAxis(vtkAxis::LEFT), all_y);
+  }
 
   // One chart at a time on the scene: the previous plot's chart goes.
   view_->GetScene()->ClearItems();

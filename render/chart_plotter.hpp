@@ -23,6 +23,8 @@ struct LineChart {
   // Reference values (e.g. a published result) drawn as markers beside the line.
   std::vector<std::pair<double, double>> reference;
   std::string reference_label;
+  // Both axes logarithmic (values must be positive), ticks left to VTK.
+  bool log_axes = false;
 };
 
 class ChartPlotter {

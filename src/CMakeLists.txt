@@ -39,6 +39,7 @@ add_library(sphwall_solver STATIC
   io/time_series.cpp
   io/vtu_writer.cpp
   validation/column_collapse.cpp
+  validation/convergence.cpp
   validation/design_checks.cpp
   validation/earth_pressure.cpp
   validation/geostatic_column.cpp
@@ -58,6 +59,8 @@ add_executable(sphwall
   app/progress.cpp
   app/run_command.cpp
   app/run_summary.cpp
+  app/study_command.cpp
+  app/study_quantities.cpp
   ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp  # GL loader shims: must live in the executable
 )
 add_dependencies(sphwall sphwall_version)

@@ -19,8 +19,10 @@ add_dependencies(unit_tests sphwall)
 
 add_executable(command_tests
   test_bad_scenes.cpp
+  test_effects_by_scene.cpp
   test_geostatic_column.cpp
   test_paper_cases.cpp
+  test_study.cpp
   test_soil_cases.cpp
 )
 target_link_libraries(command_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)

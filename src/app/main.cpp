@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "app/run_command.hpp"
+#include "app/study_command.hpp"
 #include "render/compare_command.hpp"
 #include "render/render_command.hpp"
 #include "version.hpp"
@@ -26,6 +27,21 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   bool report = false;
   run_cmd->add_flag("--report", report, "render the run's figures when it ends (as sphwall render)");
+
+  StudyOptions study;
+  auto* study_cmd = app.add_subcommand(
+      "study", "run a scene at several resolutions: error, observed order and cost of each");
+  study_cmd->add_option("scene", study.scene, "scene file (TOML)")->required();
+  study_cmd->add_option("--refine", study.refine, "lattice spacings dx (m), e.g. 0.05,0.025,0.0125")
+      ->required();
+  study_cmd->add_option("-o,--output", study.output, "study folder (default: study)");
+  study_cmd->add_option("--vary", study.vary,
+                        "also run the refinement with a setting changed: key=v1,v2 (h_over_dx, "
+                        "cfl, kernel or any dotted key)");
+  study_cmd->add_option("--set", study.overrides, "override a scene value in every run");
+  study_cmd->add_option("--threads", study.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  study_cmd->add_flag("--quiet", study.quiet, "no progress lines");
 
   std::filesystem::path check_scene;
   std::vector<std::string> check_overrides;
@@ -69,6 +85,7 @@ int main(int argc, char** argv) {
       return code != kOk ? code : rendered;
     }
     if (*check_cmd) return check_command(check_scene, check_overrides);
+    if (*study_cmd) return study_command(study);
     if (*render_cmd) return render::render_command(render);
     if (*compare_cmd) return render::compare_command(compare);
   } catch (const std::exception& e) {

@@ -129,17 +129,24 @@ int run_command(const RunOptions& options) {
   RunSummary summary(scene, particles, bodies);
   Progress progress(scene.end_time, stderr);
 
+  // The loop's own work is timed by the loop's timers; what the run does between steps
+  // (frames, series, progress line) by this one, so that the timers account for the loop.
+  PhaseTimer output_timer{"output", "frames, time series and progress line"};
   const auto loop_start = std::chrono::steady_clock::now();
   int code = kOk;
   try {
     loop.initialise();
-    output.frame(particles, loop);
-    output.record(loop);
+    {
+      ScopedTimer timer(output_timer);
+      output.frame(particles, loop);
+      output.record(loop);
+    }
     double next_frame = scene.output_interval;
     double next_row = scene.series_interval;
     const double tiny = 1e-12 * scene.end_time;
     while (loop.time() < scene.end_time - tiny) {
       loop.step(std::min(next_frame, scene.end_time) - loop.time());
+      ScopedTimer timer(output_timer);
       if (loop.time() >= next_row - tiny) {
         output.record(loop);
         next_row += scene.series_interval;
@@ -151,6 +158,7 @@ int run_command(const RunOptions& options) {
       }
       if (!options.quiet) progress.update(loop.steps(), loop.time());
     }
+    ScopedTimer timer(output_timer);
     if (!options.quiet) progress.finish(loop.steps(), loop.time());
   } catch (const NumericalFailure& e) {
     fmt::print(stderr, "\nerror: {}\n", e.what());
@@ -158,7 +166,7 @@ int run_command(const RunOptions& options) {
     code = kNumericalFailure;
   }
   const auto now = std::chrono::steady_clock::now();
-  summary.set_timing(loop, std::chrono::duration<double>(now - loop_start).count(),
+  summary.set_timing(loop, {output_timer}, std::chrono::duration<double>(now - loop_start).count(),
                      std::chrono::duration<double>(now - wall_start).count(), omp_get_max_threads());
   summary.set_frames(output.frames());
   summary.set_health(output.health());

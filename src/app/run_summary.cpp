@@ -35,6 +35,8 @@ RunSummary::RunSummary(const Scene& scene, const ParticleSet& particles, const B
   json_["dx"] = scene.dx;
   json_["smoothing_length"] = scene.smoothing_length();
   json_["kernel"] = scene.kernel;
+  json_["h_over_dx"] = scene.smoothing_length() / scene.dx;
+  json_["cfl"] = scene.cfl;
 }
 
 void RunSummary::set_failure(const std::string& message) {
@@ -42,8 +44,8 @@ void RunSummary::set_failure(const std::string& message) {
   json_["failure"] = message;
 }
 
-void RunSummary::set_timing(const TimeLoop& loop, double loop_seconds, double wall_seconds,
-                            int threads) {
+void RunSummary::set_timing(const TimeLoop& loop, const std::vector<PhaseTimer>& run_timers,
+                            double loop_seconds, double wall_seconds, int threads) {
   json_["steps"] = loop.steps();
   json_["simulated_time"] = loop.time();
   json_["wall_seconds"] = wall_seconds;
@@ -57,13 +59,20 @@ void RunSummary::set_timing(const TimeLoop& loop, double loop_seconds, double wa
           : 0.0;
   nlohmann::json effects = nlohmann::json::array();
   double accounted = 0.0;
-  for (const auto& t : loop.timers()) {
+  auto add = [&](const PhaseTimer& t) {
     effects.push_back({{"name", t.name}, {"reason", t.reason}, {"seconds", t.seconds},
                        {"calls", t.calls}});
     accounted += t.seconds;
-  }
+  };
+  for (const auto& t : loop.timers()) add(t);
+  for (const auto& t : run_timers) add(t);
   json_["effects"] = effects;
+  // The timers cover the loop: timed_seconds / loop_seconds is close to 1.
   json_["timed_seconds"] = accounted;
+  json_["memory_bytes"] = loop.memory_bytes();
+  json_["memory_bytes_per_particle"] =
+      static_cast<double>(loop.memory_bytes()) / static_cast<double>(particles_.size());
+  json_["neighbour_rebuilds"] = loop.search().rebuilds();
 }
 
 void RunSummary::set_frames(std::size_t frames) { json_["frames"] = frames; }

@@ -19,7 +19,9 @@ class RunSummary {
  public:
   RunSummary(const Scene& scene, const ParticleSet& particles, const Bodies& bodies);
   void set_failure(const std::string& message);
-  void set_timing(const TimeLoop& loop, double loop_seconds, double wall_seconds, int threads);
+  // loop_seconds: the step loop as the run timed it; run_timers: the run's own work inside it.
+  void set_timing(const TimeLoop& loop, const std::vector<PhaseTimer>& run_timers,
+                  double loop_seconds, double wall_seconds, int threads);
   void set_frames(std::size_t frames);
   void set_health(const HealthRecord& health) { json_["health"] = health.to_json(); }
   void add_validation(const TimeLoop& loop, const TimeSeries& series);

@@ -1,0 +1,250 @@
+#include "app/study_command.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/run_command.hpp"
+#include "app/study_quantities.hpp"
+#include "io/atomic_file.hpp"
+#include "render/study_plot.hpp"
+#include "validation/convergence.hpp"
+
+namespace sphwall {
+
+namespace {
+
+using nlohmann::json;
+
+struct Variant {
+  std::string name;                    // "baseline" or "key=value"
+  std::vector<std::string> overrides;  // --set of this variant
+};
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, separator)) parts.push_back(item);
+  return parts;
+}
+
+std::string full_key(const std::string& key) {
+  if (key == "h_over_dx" || key == "kernel") return "sph." + key;
+  if (key == "cfl") return "time." + key;
+  return key;
+}
+
+// "h_over_dx=1.2,1.5,cfl=0.1": a comma-separated item with '=' starts a new key.
+bool parse_vary(const std::string& text, std::vector<Variant>& out, std::string& error) {
+  std::string key;
+  for (const std::string& item : split(text, ',')) {
+    std::string value = item;
+    if (const auto eq = item.find('='); eq != std::string::npos) {
+      key = item.substr(0, eq);
+      value = item.substr(eq + 1);
+    }
+    if (key.empty() || value.empty()) {
+      error = fmt::format("--vary '{}': write key=value[,value...], e.g. --vary h_over_dx=1.2,1.5",
+                          text);
+      return false;
+    }
+    out.push_back({key + "=" + value, {full_key(key) + "=" + value}});
+  }
+  return true;
+}
+
+std::string dx_folder(double dx) { return fmt::format("dx_{:.6g}", dx); }
+
+std::string folder_name(const std::string& variant) {
+  std::string name;
+  for (char c : variant) name += (std::isalnum(static_cast<unsigned char>(c)) || c == '.') ? c : '_';
+  return name;
+}
+
+json read_json(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return json::parse(in, nullptr, false);
+}
+
+json fit_to_json(const ConvergenceFit& f) {
+  json j = {{"method", f.method}, {"note", f.note}};
+  j["order"] = f.order ? json(*f.order) : json(nullptr);
+  j["reference_value"] = f.reference_value ? json(*f.reference_value) : json(nullptr);
+  return j;
+}
+
+// Errors and orders of every quantity over the runs of one variant (completed runs only).
+void fit_variant(json& variant) {
+  std::map<std::string, std::vector<std::pair<std::size_t, double>>> values;  // run → value
+  std::map<std::string, std::optional<double>> exact;
+  auto& runs = variant["runs"];
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    if (runs[k]["status"] != "completed") continue;
+    for (const auto& [name, q] : runs[k]["qoi"].items()) {
+      values[name].push_back({k, q["value"].get<double>()});
+      exact[name] = q["exact"].is_null() ? std::nullopt : std::optional<double>(q["exact"]);
+    }
+  }
+  json orders = json::object();
+  for (const auto& [name, list] : values) {
+    std::vector<double> dx, v;
+    for (const auto& [k, value] : list) {
+      dx.push_back(runs[k]["dx"].get<double>());
+      v.push_back(value);
+    }
+    ConvergenceFit fit;
+    if (exact[name]) {
+      std::vector<double> errors;
+      for (double x : v) errors.push_back(std::abs(x - *exact[name]));
+      fit = fit_against_exact(dx, errors, *exact[name]);
+    } else {
+      fit = fit_richardson(dx, v);
+    }
+    for (std::size_t m = 0; m < list.size(); ++m) {
+      runs[list[m].first]["qoi"][name]["error"] =
+          fit.errors[m] ? json(*fit.errors[m]) : json(nullptr);
+    }
+    orders[name] = fit_to_json(fit);
+  }
+  variant["convergence"] = orders;
+}
+
+void write_csv(const json& study, const std::filesystem::path& file) {
+  std::string csv =
+      "variant,dx,h_over_dx,cfl,kernel,particles,steps,wall_seconds,particle_steps_per_second,"
+      "status,quantity,value,error,observed_order,order_method\n";
+  auto num = [](const json& j) { return j.is_number() ? fmt::format("{:.9g}", j.get<double>()) : ""; };
+  for (const auto& variant : study["variants"]) {
+    for (const auto& run : variant["runs"]) {
+      const std::string head = fmt::format(
+          "{},{},{},{},{},{},{},{},{},{}", variant["name"].get<std::string>(), num(run["dx"]),
+          num(run["h_over_dx"]), num(run["cfl"]), run["kernel"].get<std::string>(),
+          run["particles"].get<std::size_t>(), run["steps"].get<std::size_t>(),
+          num(run["wall_seconds"]), num(run["particle_steps_per_second"]),
+          run["status"].get<std::string>());
+      for (const auto& [name, q] : run["qoi"].items()) {
+        const auto& c = variant["convergence"][name];
+        csv += fmt::format("{},{},{},{},{},{}\n", head, name, num(q["value"]), num(q["error"]),
+                           num(c["order"]), c["method"].get<std::string>());
+      }
+    }
+  }
+  write_text_atomically(file, csv);
+}
+
+}  // namespace
+
+int study_command(const StudyOptions& o) {
+  std::vector<double> spacings;
+  for (const std::string& item : split(o.refine, ',')) {
+    char* end = nullptr;
+    const double dx = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(dx > 0.0) || !std::isfinite(dx)) {
+      fmt::print(stderr, "error: --refine '{}': '{}' is not a positive spacing in metres; write "
+                         "e.g. --refine 0.05,0.025,0.0125\n", o.refine, item);
+      return kBadInput;
+    }
+    spacings.push_back(dx);
+  }
+  if (spacings.size() < 3) {
+    fmt::print(stderr, "error: --refine '{}': give three spacings or more (the order needs "
+                       "three), e.g. --refine 0.05,0.025,0.0125\n", o.refine);
+    return kBadInput;
+  }
+  std::vector<Variant> variants{{"baseline", {}}};
+  for (const std::string& text : o.vary) {
+    std::string error;
+    if (!parse_vary(text, variants, error)) {
+      fmt::print(stderr, "error: {}\n", error);
+      return kBadInput;
+    }
+  }
+
+  json study = {{"scene", o.scene.string()},
+                {"refine", spacings},
+                {"overrides", o.overrides},
+                {"variants", json::array()}};
+  std::vector<std::string> quantity_order;  // as study_quantities lists them
+  for (const Variant& variant : variants) {
+    json v = {{"name", variant.name}, {"overrides", variant.overrides}, {"runs", json::array()}};
+    for (double dx : spacings) {
+      RunOptions run;
+      run.scene = o.scene;
+      run.output = o.output / "runs" / folder_name(variant.name) / dx_folder(dx);
+      run.overrides = o.overrides;
+      for (const auto& s : variant.overrides) run.overrides.push_back(s);
+      run.overrides.push_back(fmt::format("sph.dx={:.17g}", dx));
+      run.threads = o.threads;
+      run.overwrite = true;
+      run.quiet = true;
+      if (!o.quiet) fmt::print(stderr, "study: {} dx = {:g} m\n", variant.name, dx);
+      const int code = run_command(run);
+      if (code == kBadInput || code == kInternalError) return code;
+      const json s = read_json(run.output / "summary.json");
+      json r = {{"dx", dx},
+                {"run_folder", std::filesystem::relative(run.output, o.output).string()},
+                {"status", s.value("status", "missing")},
+                {"h_over_dx", s.value("h_over_dx", 0.0)},
+                {"kernel", s.value("kernel", "")},
+                {"particles", s["particles"].value("soil", std::size_t{0})},
+                {"steps", s.value("steps", std::size_t{0})},
+                {"wall_seconds", s.value("wall_seconds", 0.0)},
+                {"loop_seconds", s.value("loop_seconds", 0.0)},
+                {"threads", s.value("threads", 0)},
+                {"particle_steps_per_second", s.value("particle_steps_per_second", 0.0)}};
+      r["cfl"] = s.value("cfl", 0.0);
+      json qoi = json::object();
+      for (const Quantity& q : study_quantities(s)) {
+        if (std::find(quantity_order.begin(), quantity_order.end(), q.name) ==
+            quantity_order.end()) {
+          quantity_order.push_back(q.name);
+        }
+        qoi[q.name] = {{"value", q.value}, {"exact", q.exact ? json(*q.exact) : json(nullptr)}};
+      }
+      r["qoi"] = qoi;
+      v["runs"].push_back(r);
+    }
+    fit_variant(v);
+    study["variants"].push_back(v);
+  }
+  // The quantity the plot and the summary lead with: the first one the case records.
+  const std::string primary = quantity_order.empty() ? "" : quantity_order.front();
+  study["primary_quantity"] = primary;
+  study["quantities"] = quantity_order;
+
+  std::filesystem::create_directories(o.output / "plots");
+  write_text_atomically(o.output / "study.json", study.dump(2) + "\n");
+  write_csv(study, o.output / "study.csv");
+  if (!primary.empty()) {
+    render::plot_error_vs_cost(study, primary, o.output / "plots" / "error_vs_cost.png");
+  }
+
+  for (const auto& v : study["variants"]) {
+    fmt::print("{}:\n  {:>10} {:>10} {:>10} {:>12} {:>12}\n", v["name"].get<std::string>(), "dx",
+               "particles", "wall s", primary, "error");
+    for (const auto& r : v["runs"]) {
+      const json q = r["qoi"].value(primary, json::object());
+      fmt::print("  {:>10.4g} {:>10} {:>10.3g} {:>12.4g} {:>12.4g}\n", r["dx"].get<double>(),
+                 r["particles"].get<std::size_t>(), r["wall_seconds"].get<double>(),
+                 q.value("value", NAN), q.contains("error") && q["error"].is_number()
+                                            ? q["error"].get<double>() : NAN);
+    }
+    const json c = v["convergence"].value(primary, json::object());
+    if (c.contains("order") && c["order"].is_number()) {
+      fmt::print("  observed order of {} ({}): {:.2f}\n", primary, c["method"].get<std::string>(),
+                 c["order"].get<double>());
+    } else {
+      fmt::print("  no observed order of {}: {}\n", primary, c.value("note", "no runs"));
+    }
+  }
+  fmt::print("study: {}\n", std::filesystem::absolute(o.output / "study.json").lexically_normal().string());
+  return kOk;
+}
+
+}  // namespace sphwall

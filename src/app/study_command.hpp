@@ -1,0 +1,28 @@
+// sphwall study SCENE --refine dx1,dx2,dx3 [-o DIR] [--vary key=v1,v2,...]... [--set k=v]...
+// What accuracy costs in time: the scene run at several resolutions (each a normal run folder
+// under DIR/runs/), once with the scene's own settings and once for every varied setting; the
+// quantities of interest of each run with their error (against the analytical value where the
+// case has one, else against a Richardson extrapolation from the three finest runs), the
+// observed order of convergence and the wall time, in DIR/study.json and DIR/study.csv, and the
+// error against wall time in DIR/plots/error_vs_cost.png.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sphwall {
+
+struct StudyOptions {
+  std::filesystem::path scene;
+  std::filesystem::path output = "study";
+  std::string refine;               // "dx1,dx2,dx3"
+  std::vector<std::string> vary;    // "key=v1,v2" (short keys: h_over_dx, cfl, kernel)
+  std::vector<std::string> overrides;
+  int threads = 0;
+  bool quiet = false;
+};
+
+int study_command(const StudyOptions& options);
+
+}  // namespace sphwall
