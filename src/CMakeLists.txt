@@ -4,6 +4,7 @@ add_library(sphwall_solver STATIC
   bodies/wall_geometry.cpp
   core/kernel.cpp
   core/neighbour_grid.cpp
+  core/verlet_search.cpp
   core/particles.cpp
   materials/drucker_prager.cpp
   materials/linear_elastic.cpp
@@ -38,6 +39,7 @@ add_library(sphwall_solver STATIC
   io/time_series.cpp
   io/vtu_writer.cpp
   validation/column_collapse.cpp
+  validation/convergence.cpp
   validation/design_checks.cpp
   validation/earth_pressure.cpp
   validation/geostatic_column.cpp
@@ -99,6 +101,8 @@ add_executable(sphwall
   app/run_command.cpp
   app/run_summary.cpp
   app/sweep_command.cpp
+  app/study_command.cpp
+  app/study_quantities.cpp
   ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp  # GL loader shims: must live in the executable
 )
 add_dependencies(sphwall sphwall_version)
