@@ -83,6 +83,7 @@ add_library(sphwall_report STATIC
   report/json_path.cpp
   report/number_cell.cpp
   report/parameter_rows.cpp
+  report/study_section.cpp
   report/sweep_plots.cpp
   report/sweep_report.cpp
   report/templates.cpp

@@ -8,6 +8,7 @@
 #include "render/input_error.hpp"
 #include "render/render_command.hpp"
 #include "report/case_report.hpp"
+#include "report/json_path.hpp"
 #include "app/sweep_command.hpp"
 
 namespace sphwall {
@@ -39,12 +40,45 @@ int case_report_command(const fs::path& run_folder, bool quiet) {
   }
 }
 
+namespace {
+
+// A study folder: the report of every run, each with the study's accuracy and cost; the path
+// printed is the finest run's of the study's own settings.
+int study_report_command(const fs::path& folder) {
+  nlohmann::json study;
+  try {
+    study = report::read_json_file((folder / "study.json").string());
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  }
+  fs::path finest;
+  for (const auto& variant : study.value("variants", nlohmann::json::array())) {
+    for (const auto& run : variant.value("runs", nlohmann::json::array())) {
+      const fs::path run_folder = folder / run.value("run_folder", std::string());
+      if (!fs::exists(run_folder / "summary.json")) continue;
+      const int code = case_report_command(run_folder, true);
+      if (code != kOk) return code;
+      if (finest.empty() || variant.value("name", std::string()) == "baseline") finest = run_folder;
+    }
+  }
+  if (finest.empty()) {
+    fmt::print(stderr, "error: {}: the study lists no finished run\n", (folder / "study.json").string());
+    return kBadInput;
+  }
+  fmt::print("report: {}\n", (finest / "report.html").string());
+  return kOk;
+}
+
+}  // namespace
+
 int report_command(const fs::path& folder) {
   if (fs::exists(folder / "sweep.json")) return sweep_report_command(folder);
+  if (fs::exists(folder / "study.json")) return study_report_command(folder);
   if (fs::exists(folder / "summary.json")) return case_report_command(folder);
   fmt::print(stderr,
-             "error: {}: holds neither a run (summary.json) nor a sweep (sweep.json); give the "
-             "output folder of `sphwall run` or `sphwall sweep`\n",
+             "error: {}: holds neither a run (summary.json), a sweep (sweep.json) nor a study "
+             "(study.json); give the output folder of `sphwall run`, `sweep` or `study`\n",
              folder.string());
   return kBadInput;
 }

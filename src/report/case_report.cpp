@@ -13,6 +13,7 @@
 #include "report/gravity_text.hpp"
 #include "report/json_path.hpp"
 #include "report/parameter_rows.hpp"
+#include "report/study_section.hpp"
 #include "report/templates.hpp"
 #include "scene/parameters.hpp"
 #include "version.hpp"
@@ -92,7 +93,7 @@ fs::path write_case_report(const fs::path& run_folder, const std::optional<Paren
       {"paper", paper_section(summary)},
       {"validation", validation_section(summary)},
       {"wall", wall_section(summary)},
-      {"study", false},
+      {"study", study_section(run_folder)},
       {"effects", effect_rows(summary)},
       {"loop_seconds", fmt::format("{:.3g}", number_at(summary, "loop_seconds").value_or(0.0))},
       {"run_stats", run_statistics(summary)},

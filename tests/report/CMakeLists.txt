@@ -5,6 +5,7 @@ add_executable(report_tests
   browser_check.cpp
   report_checks.cpp
   test_case_report.cpp
+  test_study_report.cpp
   test_sweep.cpp
 )
 target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

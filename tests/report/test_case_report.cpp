@@ -119,7 +119,7 @@ TEST(ReportCommand, RefusesAFolderThatIsNeitherARunNorASweep) {
   fs::create_directories(empty);
   const auto result = run_sphwall("report " + empty.string());
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("holds neither a run (summary.json) nor a sweep"),
+  EXPECT_NE(result.output.find("holds neither a run (summary.json), a sweep"),
             std::string::npos)
       << result.output;
   EXPECT_FALSE(fs::exists(empty / "report.html"));

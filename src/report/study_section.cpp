@@ -1,0 +1,83 @@
+#include "report/study_section.hpp"
+
+#include <fmt/format.h>
+
+#include "report/json_path.hpp"
+#include "report/number_cell.hpp"
+
+namespace sphwall::report {
+
+namespace fs = std::filesystem;
+
+fs::path study_of(const fs::path& run_folder) {
+  const fs::path study = fs::absolute(run_folder).lexically_normal().parent_path().parent_path().parent_path();
+  return fs::exists(study / "study.json") ? study : fs::path();
+}
+
+mstch::node study_section(const fs::path& run_folder) {
+  const fs::path study = study_of(run_folder);
+  if (study.empty()) return false;
+  const nlohmann::json s = read_json_file((study / "study.json").string());
+  const std::string to_study = "../../../";
+  const std::string source = to_study + "study.json";
+  const std::string primary = s.value("primary_quantity", std::string());
+  const fs::path own = fs::absolute(run_folder).lexically_normal();
+
+  mstch::array rows;
+  mstch::array orders;
+  const auto& variants = s.at("variants");
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const auto& runs = variants[v].at("runs");
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const std::string base = fmt::format("variants.{}.runs.{}.", v, r);
+      mstch::array cells;
+      const auto add = [&](const std::string& key, double scale) {
+        const auto value = number_at(runs[r], key.substr(base.size()));
+        cells.push_back(value ? mstch::map{{"cell", number_cell(*value, {source, key}, scale)}}
+                              : mstch::map{{"cell", false}});
+      };
+      add(base + "dx", 1e3);
+      add(base + "h_over_dx", 1.0);
+      add(base + "cfl", 1.0);
+      add(base + "particles", 1.0);
+      add(base + "steps", 1.0);
+      add(base + "wall_seconds", 1.0);
+      add(base + "qoi." + primary + ".value", 1.0);
+      add(base + "qoi." + primary + ".error", 1.0);
+      const bool this_run =
+          (study / runs[r].value("run_folder", std::string())).lexically_normal() == own;
+      rows.push_back(mstch::map{
+          {"label", fmt::format("{} {}{}", variants[v].value("name", std::string()),
+                                runs[r].value("kernel", std::string()),
+                                this_run ? " (this run)" : "")},
+          {"cells", cells}});
+    }
+    if (const auto order = number_at(variants[v], "convergence." + primary + ".order")) {
+      orders.push_back(fmt::format("{} for {} ({})", format_significant(*order, 3),
+                                   variants[v].value("name", std::string()),
+                                   text_at(variants[v], "convergence." + primary + ".method")));
+    }
+  }
+  std::string order_text;
+  for (std::size_t k = 0; k < orders.size(); ++k) {
+    order_text += (k ? "; " : "") + boost::get<std::string>(orders[k]);
+  }
+  mstch::map section{
+      {"intro", fmt::format("This run is one of a refinement study of {} runs. Quantity of "
+                            "interest: {}; its error is taken against the analytical value where "
+                            "the case has one, else against a Richardson extrapolation.",
+                            rows.size(), primary)},
+      {"columns", mstch::array{std::string("run"), std::string("dx [mm]"), std::string("h/dx"),
+                               std::string("CFL"), std::string("particles"), std::string("steps"),
+                               std::string("wall time [s]"), std::string("value"),
+                               std::string("error")}},
+      {"runs", rows},
+      {"study_json", source}};
+  if (!order_text.empty()) section["order"] = mstch::map{{"text", order_text}};
+  if (fs::exists(study / "plots" / "error_vs_cost.png")) {
+    section["plot"] = mstch::map{{"src", to_study + "plots/error_vs_cost.png"}};
+  }
+  return section;
+}
+
+}  // namespace sphwall::report
