@@ -20,12 +20,14 @@ add_library(sphwall_solver STATIC
   physics/rigid_wall.cpp
   physics/velocity_damping.cpp
   physics/wall_soil_interaction.cpp
+  integrators/health_checks.cpp
   integrators/numerical_failure.cpp
   integrators/step_size.cpp
   integrators/time_loop.cpp
   scene/diagnostics.cpp
   scene/geometry.cpp
   scene/initial_stress.cpp
+  scene/memory_estimate.cpp
   scene/overrides.cpp
   scene/parameters.cpp
   scene/particle_builder.cpp
@@ -33,6 +35,8 @@ add_library(sphwall_solver STATIC
   scene/scene_loader.cpp
   scene/validate.cpp
   io/atomic_file.cpp
+  io/checkpoint_file.cpp
+  io/particle_state.cpp
   io/particle_fields.cpp
   io/resolved_scene.cpp
   io/time_series.cpp
@@ -55,8 +59,11 @@ add_executable(sphwall
   app/main.cpp
   app/output_folder.cpp
   app/progress.cpp
+  app/run_checkpoint.cpp
   app/run_command.cpp
+  app/run_output.cpp
   app/run_summary.cpp
+  app/stop_signal.cpp
   ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp  # GL loader shims: must live in the executable
 )
 add_dependencies(sphwall sphwall_version)

@@ -6,6 +6,7 @@ set(SPHWALL_TEST_DEFINITIONS
 
 add_executable(unit_tests
   test_boundary.cpp
+  test_checkpoint_file.cpp
   test_drucker_prager.cpp
   test_kernel.cpp
   test_neighbour_search.cpp
@@ -20,7 +21,9 @@ add_dependencies(unit_tests sphwall)
 add_executable(command_tests
   test_bad_scenes.cpp
   test_geostatic_column.cpp
+  test_health_checks.cpp
   test_paper_cases.cpp
+  test_restart.cpp
   test_soil_cases.cpp
 )
 target_link_libraries(command_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)
@@ -33,3 +36,4 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 gtest_discover_tests(command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS command
                      ENVIRONMENT "OMP_NUM_THREADS=1")
 add_subdirectory(render)
+

@@ -55,6 +55,32 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, ::testing::ValuesIn(bad_scene_names()
 
 TEST(BadScene, CorpusHasAtLeastTenMistakes) { EXPECT_GE(bad_scene_names().size(), 10u); }
 
+// An output folder that cannot be created: exit 2 naming the folder and what to do, and the
+// scene is not run.
+TEST(BadOutput, UnwritableFolderIsRefused) {
+  const fs::path scene = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
+  const fs::path out = "/proc/sphwall-cannot-write-here/out";
+  const auto result = run_sphwall("run " + scene.string() + " -o " + out.string() + " --quiet");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(out.string() + ":1:1: error: cannot create or write the output "
+                               "folder"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("choose a writable folder with -o"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A file where the output folder should be.
+TEST(BadOutput, OutputPathIsAFile) {
+  const fs::path scene = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
+  const fs::path out = testing::scratch_dir("output_is_file");
+  std::ofstream(out) << "x";
+  const auto result = run_sphwall("run " + scene.string() + " -o " + out.string() + " --quiet");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("the output path is a file"), std::string::npos) << result.output;
+  EXPECT_TRUE(fs::is_regular_file(out));
+}
+
 TEST(BadOverride, ValueOutOfRangeNamesTheSetArgument) {
   const fs::path scene = testing::source_dir() / "cases" / "verification" / "geostatic_column.toml";
   const fs::path out = testing::scratch_dir("bad_override");
@@ -87,17 +113,20 @@ TEST(BadOutput, ExistingRunIsNotOverwrittenWithoutFlag) {
 
 // An explicit damping rate far beyond what the step can integrate (ζ Δt ≫ 1) makes the velocities
 // grow without bound: exit code 3, a message naming step, time, particle and quantity, and the
-// frames and summary written so far are kept.
+// frames and summary written so far are kept. The density bound is lifted so that the values
+// run all the way to non-finite (with it the density check stops the run earlier).
 TEST(NumericalFailure, ExitsThreeAndKeepsItsWork) {
   const fs::path scene = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
   const fs::path out = testing::scratch_dir("numerical_failure");
   const auto result = run_sphwall("run " + scene.string() + " -o " + out.string() +
                                   " --quiet --set time.end=0.5 --set effects=[\\\"gravity\\\",\\\"velocity_damping\\\"]"
-                                  " --set velocity_damping.coefficient=1e6");
+                                  " --set velocity_damping.coefficient=1e6 --set health.max_compression=1e300 --set health.max_expansion=1");
   EXPECT_EQ(result.exit_code, 3) << result.output;
   EXPECT_NE(result.output.find("numerical failure at step "), std::string::npos) << result.output;
   EXPECT_NE(result.output.find(", particle "), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("non-finite"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("CFL 0.2 too large for E = 1e+06 Pa"), std::string::npos)
+      << result.output;
   EXPECT_TRUE(fs::exists(out / "vtu" / "particles_000000.vtu"));
   std::ifstream in(out / "summary.json");
   const auto summary = nlohmann::json::parse(in);

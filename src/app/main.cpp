@@ -17,8 +17,10 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "simulate a scene into an output folder");
-  run_cmd->add_option("scene", run.scene, "scene file (TOML)")->required();
-  run_cmd->add_option("-o,--output", run.output, "output folder")->required();
+  run_cmd->add_option("scene", run.scene, "scene file (TOML); not with --resume");
+  run_cmd->add_option("-o,--output", run.output, "output folder");
+  run_cmd->add_option("--resume", run.resume,
+                      "continue the run in this output folder from its checkpoint.h5");
   run_cmd->add_option("--set", run.overrides, "override a scene value: --set key=value");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
@@ -60,6 +62,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) {
+      if (run.resume.empty() && (run.scene.empty() || run.output.empty())) {
+        fmt::print(stderr, "error: sphwall run needs SCENE.toml and -o OUT (or --resume OUT)\n");
+        return kBadInput;
+      }
+      if (!run.resume.empty() && run.output.empty()) run.output = run.resume;
       const int code = run_command(run);
       // A run that failed numerically still has frames worth seeing up to the failure.
       if (!report || (code != kOk && code != kNumericalFailure)) return code;

@@ -5,23 +5,27 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/output_folder.hpp"
 #include "app/progress.hpp"
+#include "app/run_checkpoint.hpp"
+#include "app/run_output.hpp"
 #include "app/run_summary.hpp"
+#include "app/stop_signal.hpp"
 #include "integrators/numerical_failure.hpp"
 #include "integrators/time_loop.hpp"
 #include "io/atomic_file.hpp"
 #include "io/resolved_scene.hpp"
-#include "io/time_series.hpp"
-#include "io/vtu_writer.hpp"
 #include "scene/initial_stress.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene_loader.hpp"
-#include "validation/health.hpp"
 
 namespace sphwall {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -29,58 +33,206 @@ void print_diagnostics(const SceneError& e) {
   for (const auto& d : e.diagnostics()) fmt::print(stderr, "{}\n", d.format());
 }
 
-TimeSeries make_series(const TimeLoop& loop) {
-  std::vector<SeriesColumn> columns{{"t", "s"},
-                                    {"step", "-"},
-                                    {"dt", "s"},
-                                    {"gravity", "m/s^2"},
-                                    {"kinetic_energy", "J/m"},
-                                    {"max_speed", "m/s"}};
-  for (const auto& e : loop.effects()) {
-    for (auto& c : e.effect->series_columns()) columns.push_back(std::move(c));
-  }
-  return TimeSeries(std::move(columns));
+// Everything a run is built from, before the first step.
+struct RunSetup {
+  Scene scene;
+  std::vector<std::unique_ptr<Material>> materials;
+  ParticleSet particles;
+  Bodies bodies;
+  std::string resolved_text;  // scene.resolved.toml
+  std::string scene_source;   // the scene file the run started from
+};
+
+void build(RunSetup& s, const ParameterTable& params) {
+  s.materials = build_materials(s.scene);
+  s.particles = build_particles(s.scene, s.materials, s.bodies);
+  s.resolved_text = format_resolved_scene(s.scene.resolved, params);
 }
 
-// Writes frames and series of one run into its output folder.
-class RunOutput {
- public:
-  RunOutput(const std::filesystem::path& dir, const Scene& scene, const TimeLoop& loop)
-      : dir_(dir), scene_(scene), pvd_(dir / "particles.pvd"), series_(make_series(loop)) {}
+std::unique_ptr<TimeLoop> make_loop(RunSetup& s) {
+  const Scene& scene = s.scene;
+  ScanLimits limits{scene.domain, {}, scene.max_compression, scene.max_expansion};
+  MaterialNames names;
+  for (const auto& m : scene.materials) {
+    limits.reference_density.push_back(m.density);
+    names.names.push_back(m.name);
+    names.youngs_modulus.push_back(m.youngs_modulus);
+  }
+  HealthLimits health{scene.min_dt_fraction,
+                      scene.max_penetration_over_dx * scene.dx};
+  auto effects = build_effects(scene, s.particles, s.bodies);
+  const Box box = grid_box(scene, s.particles);
+  return std::make_unique<TimeLoop>(s.particles, std::move(s.materials), std::move(effects),
+                                    make_kernel(scene.kernel, scene.smoothing_length()), box,
+                                    scene.cfl, limits, HealthChecks(health, names, scene.cfl));
+}
 
-  void frame(const ParticleSet& p, const TimeLoop& loop) {
-    const double t = loop.time();
-    health_.observe(t, min_pair_distance_over_dx(p, loop.neighbours(), scene_.dx),
-                    loop.last_scan().kinetic_energy, max_displacement(p));
-    if (!scene_.write_vtu) return;
-    const std::string name = fmt::format("vtu/particles_{:06}.vtu", frames_++);
-    write_vtu(dir_ / name, p, t);
-    pvd_.add(t, name);
+// Leftovers of a run killed while writing (each file is written as NAME.tmp-PID and renamed).
+void remove_temporary_files(const fs::path& dir) {
+  std::error_code ec;
+  for (const fs::path& d : {dir, dir / "vtu"}) {
+    for (const auto& e : fs::directory_iterator(d, ec)) {
+      if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
+    }
   }
-  void record(const TimeLoop& loop) {
-    const auto& s = loop.last_scan();
-    std::vector<double> row{loop.time(), static_cast<double>(loop.steps()), loop.last_dt(),
-                            scene_.has_effect("gravity") ? scene_.gravity.at(loop.time()) : 0.0,
-                            s.kinetic_energy, s.max_speed};
-    for (const auto& e : loop.effects()) e.effect->append_series(row);
-    series_.append(std::move(row));
-  }
-  void flush_series() const {
-    series_.write_csv(dir_ / "series.csv");
-    series_.write_hdf5(dir_ / "series.h5");
-  }
-  std::size_t frames() const { return frames_; }
-  const HealthRecord& health() const { return health_; }
-  const TimeSeries& series() const { return series_; }
+}
 
- private:
-  std::filesystem::path dir_;
-  const Scene& scene_;
-  PvdCollection pvd_;
-  TimeSeries series_;
-  HealthRecord health_;
-  std::size_t frames_ = 0;
-};
+// The steps from where `loop` stands to the end (or a failure or a stop signal).
+int simulate(RunSetup& s, TimeLoop& loop, RunOutput& output, const RunOptions& options,
+             RunSummary& summary, const fs::path& out) {
+  const Scene& scene = s.scene;
+  const fs::path checkpoint = out / "checkpoint.h5";
+  auto write_checkpoint_now = [&] {
+    write_run_checkpoint(checkpoint, s.resolved_text, s.scene_source, s.particles, loop, output);
+  };
+  Progress progress(scene.end_time, stderr);
+  const double tiny = 1e-12 * scene.end_time;
+  try {
+    while (loop.time() < scene.end_time - tiny) {
+      if (const int signal = stop_requested()) {
+        write_checkpoint_now();
+        fmt::print(stderr, "\nstopped by signal {} at step {}, t = {:.6g} s; checkpoint written: "
+                           "continue with `sphwall run --resume {}`\n",
+                   signal, loop.steps(), loop.time(), out.string());
+        summary.set_interrupted(signal);
+        return 128 + signal;
+      }
+      loop.step(std::min(output.next_frame(), scene.end_time) - loop.time());
+      if (output.after_step(s.particles, loop)) write_checkpoint_now();
+      if (!options.quiet) progress.update(loop.steps(), loop.time());
+    }
+    write_checkpoint_now();
+    if (!options.quiet) progress.finish(loop.steps(), loop.time());
+  } catch (const NumericalFailure& e) {
+    fmt::print(stderr, "\nerror: {}\n", e.what());
+    summary.set_failure(e.what());
+    return kNumericalFailure;
+  }
+  return kOk;
+}
+
+int finish(RunSetup& s, TimeLoop& loop, RunOutput& output, RunSummary& summary, int code,
+           const RunOptions& options, const fs::path& out,
+           std::chrono::steady_clock::time_point wall_start,
+           std::chrono::steady_clock::time_point loop_start) {
+  const auto now = std::chrono::steady_clock::now();
+  summary.set_timing(loop, std::chrono::duration<double>(now - loop_start).count(),
+                     std::chrono::duration<double>(now - wall_start).count(), omp_get_max_threads());
+  summary.set_frames(output.frames());
+  summary.set_health(output.health());
+  summary.add_validation(loop, output.series());
+  summary.add_walls(loop, output.series());
+  output.flush_series();
+  write_text_atomically(out / "summary.json", summary.json().dump(2) + "\n");
+  if (!options.quiet) {
+    fmt::print("output: {}\n", fs::absolute(out).lexically_normal().string());
+  }
+  (void)s;
+  return code;
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+int fresh_run(const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ParameterTable params;
+  RunSetup s;
+  try {
+    s.scene = load_scene(options.scene, options.overrides, params);
+    build(s, params);
+    apply_initial_stress(s.scene, s.particles);
+    prepare_output_folder(options.output, options.overwrite);
+  } catch (const SceneError& e) {
+    print_diagnostics(e);
+    return kBadInput;
+  }
+  s.scene_source = s.scene.source.string();
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  install_stop_handlers();
+  write_text_atomically(options.output / "scene.resolved.toml", s.resolved_text);
+  const auto loop = make_loop(s);
+  RunOutput output(options.output, s.scene, *loop);
+  RunSummary summary(s.scene, s.particles, s.bodies);
+  const auto loop_start = std::chrono::steady_clock::now();
+  int code = kOk;
+  try {
+    loop->initialise();
+    output.frame(s.particles, *loop);
+    output.record(*loop);
+    code = simulate(s, *loop, output, options, summary, options.output);
+  } catch (const NumericalFailure& e) {
+    fmt::print(stderr, "\nerror: {}\n", e.what());
+    summary.set_failure(e.what());
+    code = kNumericalFailure;
+  }
+  return finish(s, *loop, output, summary, code, options, options.output, wall_start, loop_start);
+}
+
+int resume_run(const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const fs::path out = options.resume;
+  const fs::path resolved = out / "scene.resolved.toml";
+  const fs::path checkpoint = out / "checkpoint.h5";
+  auto refuse = [](const fs::path& file, const std::string& message) {
+    fmt::print(stderr, "{}:1:1: error: {}\n", file.string(), message);
+    return kBadInput;
+  };
+  if (!options.scene.empty() || !options.overrides.empty() ||
+      (!options.output.empty() && options.output != out)) {
+    return refuse(out, "--resume continues the run in that folder with its own "
+                       "scene.resolved.toml: give no scene file, --set or other -o with it");
+  }
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) {
+    return refuse(out, "is not a run folder; name the -o folder of an earlier run");
+  }
+  if (!fs::is_regular_file(resolved, ec)) {
+    return refuse(resolved, "missing: the folder holds no run to resume");
+  }
+  if (!fs::is_regular_file(checkpoint, ec)) {
+    return refuse(checkpoint, "missing: the run wrote no checkpoint yet; start it again "
+                              "(sphwall run SCENE -o OUT --overwrite)");
+  }
+  const ParameterTable params;
+  RunSetup s;
+  try {
+    s.scene = load_scene(resolved, {}, params);
+    build(s, params);
+  } catch (const SceneError& e) {
+    print_diagnostics(e);
+    return kBadInput;
+  }
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const auto loop = make_loop(s);
+  RunOutput output(out, s.scene, *loop);
+  try {
+    const CheckpointData data = read_checkpoint(checkpoint);
+    s.scene_source = data.text("scene/source");
+    if (read_text(resolved) != s.resolved_text) {
+      throw CheckpointError("scene.resolved.toml beside it was edited; restore it or start a "
+                            "new run");
+    }
+    restore_run_checkpoint(data, s.resolved_text, s.particles, *loop, output);
+  } catch (const CheckpointError& e) {
+    return refuse(checkpoint, std::string("cannot resume: the checkpoint ") + e.what());
+  }
+  remove_temporary_files(out);
+  s.scene.source = s.scene_source;
+  install_stop_handlers();
+  if (!options.quiet) {
+    fmt::print(stderr, "resuming at step {}, t = {:.6g} s\n", loop->steps(), loop->time());
+  }
+  RunSummary summary(s.scene, s.particles, s.bodies);
+  summary.set_resumed(loop->steps(), loop->time());
+  const auto loop_start = std::chrono::steady_clock::now();
+  const int code = simulate(s, *loop, output, options, summary, out);
+  return finish(s, *loop, output, summary, code, options, out, wall_start, loop_start);
+}
 
 }  // namespace
 
@@ -103,73 +255,7 @@ int check_command(const std::filesystem::path& scene_file,
 }
 
 int run_command(const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const ParameterTable params;
-  Scene scene;
-  std::vector<std::unique_ptr<Material>> materials;
-  ParticleSet particles;
-  Bodies bodies;
-  try {
-    scene = load_scene(options.scene, options.overrides, params);
-    materials = build_materials(scene);
-    particles = build_particles(scene, materials, bodies);
-    apply_initial_stress(scene, particles);
-    prepare_output_folder(options.output, options.overwrite);
-  } catch (const SceneError& e) {
-    print_diagnostics(e);
-    return kBadInput;
-  }
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-
-  write_resolved_scene(options.output / "scene.resolved.toml", scene.resolved, params);
-  const Box box = grid_box(scene, particles);
-  TimeLoop loop(particles, std::move(materials), build_effects(scene, particles, bodies),
-                make_kernel(scene.kernel, scene.smoothing_length()), box, scene.cfl);
-  RunOutput output(options.output, scene, loop);
-  RunSummary summary(scene, particles, bodies);
-  Progress progress(scene.end_time, stderr);
-
-  const auto loop_start = std::chrono::steady_clock::now();
-  int code = kOk;
-  try {
-    loop.initialise();
-    output.frame(particles, loop);
-    output.record(loop);
-    double next_frame = scene.output_interval;
-    double next_row = scene.series_interval;
-    const double tiny = 1e-12 * scene.end_time;
-    while (loop.time() < scene.end_time - tiny) {
-      loop.step(std::min(next_frame, scene.end_time) - loop.time());
-      if (loop.time() >= next_row - tiny) {
-        output.record(loop);
-        next_row += scene.series_interval;
-      }
-      if (loop.time() >= next_frame - tiny || loop.time() >= scene.end_time - tiny) {
-        output.frame(particles, loop);
-        output.flush_series();
-        next_frame += scene.output_interval;
-      }
-      if (!options.quiet) progress.update(loop.steps(), loop.time());
-    }
-    if (!options.quiet) progress.finish(loop.steps(), loop.time());
-  } catch (const NumericalFailure& e) {
-    fmt::print(stderr, "\nerror: {}\n", e.what());
-    summary.set_failure(e.what());
-    code = kNumericalFailure;
-  }
-  const auto now = std::chrono::steady_clock::now();
-  summary.set_timing(loop, std::chrono::duration<double>(now - loop_start).count(),
-                     std::chrono::duration<double>(now - wall_start).count(), omp_get_max_threads());
-  summary.set_frames(output.frames());
-  summary.set_health(output.health());
-  summary.add_validation(loop, output.series());
-  summary.add_walls(loop, output.series());
-  output.flush_series();
-  write_text_atomically(options.output / "summary.json", summary.json().dump(2) + "\n");
-  if (!options.quiet) {
-    fmt::print("output: {}\n", std::filesystem::absolute(options.output).lexically_normal().string());
-  }
-  return code;
+  return options.resume.empty() ? fresh_run(options) : resume_run(options);
 }
 
 }  // namespace sphwall

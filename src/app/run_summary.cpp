@@ -42,6 +42,15 @@ void RunSummary::set_failure(const std::string& message) {
   json_["failure"] = message;
 }
 
+void RunSummary::set_interrupted(int signal) {
+  json_["status"] = "interrupted";
+  json_["signal"] = signal;
+}
+
+void RunSummary::set_resumed(std::size_t step, double time) {
+  json_["resumed_from"] = {{"step", step}, {"time", time}};
+}
+
 void RunSummary::set_timing(const TimeLoop& loop, double loop_seconds, double wall_seconds,
                             int threads) {
   json_["steps"] = loop.steps();

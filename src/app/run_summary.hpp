@@ -19,6 +19,8 @@ class RunSummary {
  public:
   RunSummary(const Scene& scene, const ParticleSet& particles, const Bodies& bodies);
   void set_failure(const std::string& message);
+  void set_interrupted(int signal);
+  void set_resumed(std::size_t step, double time);
   void set_timing(const TimeLoop& loop, double loop_seconds, double wall_seconds, int threads);
   void set_frames(std::size_t frames);
   void set_health(const HealthRecord& health) { json_["health"] = health.to_json(); }

@@ -30,6 +30,9 @@ class BaseContact {
 
   double normal_stiffness() const { return k_normal_; }  // per point
   double total_normal_stiffness() const { return k_normal_ * static_cast<double>(points_.size()); }
+  // The springs' state, carried from step to step (checkpoints).
+  const std::vector<double>& tangential_stretch() const { return tangential_stretch_; }
+  void set_tangential_stretch(std::vector<double> s) { tangential_stretch_ = std::move(s); }
 
  private:
   std::vector<Vec2> points_;

@@ -1,5 +1,7 @@
 #include "integrators/step_size.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,26 +9,70 @@
 namespace sphwall {
 
 namespace {
+
+// Check 1, non-finite values: NaN or ±inf in any evolving field (or a non-positive density).
 const char* first_non_finite(const ParticleSet& p, std::size_t i) {
+  if (!p.position[i].allFinite()) return "position";
   if (!p.velocity[i].allFinite()) return "velocity";
   if (!p.acceleration[i].allFinite()) return "acceleration";
   if (!std::isfinite(p.density[i]) || p.density[i] <= 0.0) return "density";
   if (!p.stress[i].plane.allFinite() || !std::isfinite(p.stress[i].zz)) return "stress";
   return nullptr;
 }
+
+// Check 2, leaving the domain: the soil must stay inside the scene's [domain].
+bool outside(const Box& b, const Vec2& x) {
+  return !(x.x() >= b.min.x() && x.x() <= b.max.x() && x.y() >= b.min.y() && x.y() <= b.max.y());
+}
+
+// Check 3, density change: weakly compressible SPH holds while ρ/ρ0 − 1 stays small in
+// compression; in expansion only a wide bound, as particles of a splash thin out by continuity
+// without harm.
+double density_change(const ParticleSet& p, const ScanLimits& l, std::size_t i) {
+  return p.density[i] / l.reference_density[p.material_id[i]] - 1.0;
+}
+
+ScanFailure classify(const ParticleSet& p, const ScanLimits* l, std::size_t i) {
+  if (first_non_finite(p, i)) return ScanFailure::NonFinite;
+  if (!l) return ScanFailure::None;
+  if (outside(l->domain, p.position[i])) return ScanFailure::OutsideDomain;
+  const double change = density_change(p, *l, i);
+  if (change > l->max_compression || -change > l->max_expansion) return ScanFailure::DensityChange;
+  return ScanFailure::None;
+}
+
+std::string describe(const ParticleSet& p, const ScanLimits* l, std::size_t i, ScanFailure f) {
+  switch (f) {
+    case ScanFailure::NonFinite: return fmt::format("non-finite {}", first_non_finite(p, i));
+    case ScanFailure::OutsideDomain:
+      return fmt::format("position ({:.4g}, {:.4g}) m outside the domain [{:g}, {:g}] x [{:g}, {:g}]",
+                         p.position[i].x(), p.position[i].y(), l->domain.min.x(),
+                         l->domain.max.x(), l->domain.min.y(), l->domain.max.y());
+    case ScanFailure::DensityChange:
+      return fmt::format("density {:.6g} kg/m^3, {:+.1f} % from rho0 (bounds {:+.3g} %, {:+.3g} %)",
+                         p.density[i], 100.0 * density_change(p, *l, i),
+                         -100.0 * l->max_expansion, 100.0 * l->max_compression);
+    case ScanFailure::None: break;
+  }
+  return {};
+}
+
 }  // namespace
 
-ParticleScan scan_particles(const ParticleSet& p) {
+ParticleScan scan_particles(const ParticleSet& p, const ScanLimits* limits) {
   ParticleScan s;
   const long n = static_cast<long>(p.soil_count());
   double v2 = 0.0, a2 = 0.0, c = 0.0;
   long bad = n;
+  // max and min are exact in any order: these reductions do not depend on the thread count.
 #pragma omp parallel for schedule(static) reduction(max : v2, a2, c) reduction(min : bad)
   for (long i = 0; i < n; ++i) {
     v2 = std::max(v2, p.velocity[i].squaredNorm());
     a2 = std::max(a2, p.acceleration[i].squaredNorm());
     c = std::max(c, p.sound_speed[i]);
-    if (first_non_finite(p, static_cast<std::size_t>(i))) bad = std::min(bad, i);
+    if (classify(p, limits, static_cast<std::size_t>(i)) != ScanFailure::None) {
+      bad = std::min(bad, i);
+    }
   }
   // Kinetic energy summed in a fixed order so it does not depend on the thread count.
   double ke = 0.0;
@@ -36,8 +82,10 @@ ParticleScan scan_particles(const ParticleSet& p) {
   s.max_sound_speed = c;
   s.kinetic_energy = ke;
   if (bad < n) {
-    s.bad_particle = static_cast<std::size_t>(bad);
-    s.bad_quantity = first_non_finite(p, static_cast<std::size_t>(bad));
+    const auto i = static_cast<std::size_t>(bad);
+    s.bad_particle = i;
+    s.failure = classify(p, limits, i);
+    s.bad_quantity = describe(p, limits, i, s.failure);
   }
   return s;
 }

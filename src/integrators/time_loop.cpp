@@ -26,13 +26,16 @@ class ScopedTimer {
 
 TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
                    std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel,
-                   const Box& grid_box, double cfl)
+                   const Box& grid_box, double cfl, ScanLimits scan_limits,
+                   HealthChecks health)
     : particles_(particles),
       materials_(std::move(materials)),
       effects_(std::move(effects)),
       kernel_(std::move(kernel)),
       grid_(grid_box, kernel_->support_radius()),
-      cfl_(cfl) {
+      cfl_(cfl),
+      scan_limits_(std::move(scan_limits)),
+      health_(std::move(health)) {
   for (const auto& e : effects_) timers_.push_back({std::string(e.effect->name()), e.reason});
   neighbour_timer_ = timers_.size();
   timers_.push_back({"neighbour_search", "core"});
@@ -82,7 +85,17 @@ void TimeLoop::initialise() {
   StepContext ctx = context(0.0);
   run_phase(Phase::Prepare, ctx);
   compute_forces(ctx);
-  scan_ = scan_particles(particles_);
+  scan_ = scan_particles(particles_, &scan_limits_);
+  reference_dt_ = stable_time_step(scan_, kernel_->smoothing_length(), cfl_);
+}
+
+void TimeLoop::resume(const State& state) {
+  time_ = state.time;
+  steps_ = state.steps;
+  last_dt_ = state.last_dt;
+  reference_dt_ = state.reference_dt;
+  neighbour_search();
+  scan_ = scan_particles(particles_, &scan_limits_);
 }
 
 void TimeLoop::update_stress_and_density(double dt) {
@@ -130,16 +143,12 @@ void TimeLoop::step(double max_dt) {
   run_phase(Phase::Kick, ctx);
   {
     ScopedTimer timer(timers_[integration_timer_]);
-    scan_ = scan_particles(p);
+    scan_ = scan_particles(p, &scan_limits_);
   }
   ++steps_;
   last_dt_ = dt;
-  if (scan_.bad_particle) {
-    throw NumericalFailure(steps_, time_, *scan_.bad_particle, "non-finite " + scan_.bad_quantity,
-                           fmt::format("time step too large for the stiffness (c = {:.3g} m/s, "
-                                       "dt = {:.3g} s): lower time.cfl",
-                                       scan_.max_sound_speed, dt));
-  }
+  health_.after_step(scan_, ctx, effects_, steps_, stable_time_step(scan_, h, cfl_),
+                     reference_dt_);
 }
 
 }  // namespace sphwall

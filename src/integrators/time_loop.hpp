@@ -15,6 +15,7 @@
 #include "core/kernel.hpp"
 #include "core/neighbour_grid.hpp"
 #include "core/particles.hpp"
+#include "integrators/health_checks.hpp"
 #include "integrators/step_size.hpp"
 #include "materials/material.hpp"
 #include "physics/effect_registry.hpp"
@@ -32,12 +33,25 @@ class TimeLoop {
  public:
   TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
            std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel, const Box& grid_box,
-           double cfl);
+           double cfl, ScanLimits scan_limits, HealthChecks health);
 
   // Neighbours and accelerations of the initial state.
   void initialise();
-  // One step, at most `max_dt` long. Throws NumericalFailure.
+  // One step, at most `max_dt` long. Throws NumericalFailure (health_checks.hpp).
   void step(double max_dt);
+
+  // What the loop itself carries from step to step (besides particles and effects).
+  struct State {
+    double time = 0.0;
+    std::size_t steps = 0;
+    double last_dt = 0.0;
+    double reference_dt = 0.0;  // stable Δt of the initial state, for the collapse check
+  };
+  State state() const { return {time_, steps_, last_dt_, reference_dt_}; }
+  // Continues from a checkpoint: particles (accelerations included) and effect states must
+  // already hold what the step ended with. Rebuilds the neighbours and the scan from them and
+  // computes no force, so the next step is the one an uninterrupted run would take.
+  void resume(const State& state);
 
   double time() const { return time_; }
   std::size_t steps() const { return steps_; }
@@ -46,6 +60,7 @@ class TimeLoop {
   const Kernel& kernel() const { return *kernel_; }
   const NeighbourLists& neighbours() const { return neighbours_; }
   const std::vector<ActiveEffect>& effects() const { return effects_; }
+  std::vector<ActiveEffect>& effects() { return effects_; }
   // Effect timers plus the solver's own phases (neighbour search, stress update, integration).
   const std::vector<PhaseTimer>& timers() const { return timers_; }
 
@@ -64,8 +79,11 @@ class TimeLoop {
   NeighbourLists neighbours_;
   std::vector<Vec2> boundary_pair_velocity_;
   double cfl_;
+  ScanLimits scan_limits_;
+  HealthChecks health_;
 
   double time_ = 0.0;
+  double reference_dt_ = 0.0;
   double last_dt_ = 0.0;
   std::size_t steps_ = 0;
   ParticleScan scan_;

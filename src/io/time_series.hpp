@@ -16,6 +16,7 @@ class TimeSeries {
   explicit TimeSeries(std::vector<SeriesColumn> columns) : columns_(std::move(columns)) {}
   const std::vector<SeriesColumn>& columns() const { return columns_; }
   void append(std::vector<double> row);  // one value per column
+  void clear() { rows_.clear(); }
   std::size_t rows() const { return rows_.size(); }
   const std::vector<double>& row(std::size_t k) const { return rows_[k]; }
   std::vector<double> column(std::size_t c) const;

@@ -19,6 +19,8 @@ class PvdCollection {
   // Adds a frame (file relative to the .pvd's folder) and rewrites the collection.
   void add(double time, const std::string& relative_file);
   const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
+  // The entries of a collection already written (restart); the file is rewritten at the next add.
+  void restore(std::vector<std::pair<double, std::string>> frames) { frames_ = std::move(frames); }
 
  private:
   std::filesystem::path path_;

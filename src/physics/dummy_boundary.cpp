@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "core/parallel.hpp"
+#include "scene/geometry.hpp"
 
 namespace sphwall {
 
@@ -32,6 +35,24 @@ void DummyBoundary::prepare(StepContext& ctx) {
                          p.boundary_depth[b], p.boundary_velocity[b], p.boundary_slip[b]);
     }
   });
+}
+
+std::optional<HealthViolation> DummyBoundary::check_health(const StepContext& ctx,
+                                                           const HealthLimits& limits) const {
+  const ParticleSet& p = ctx.particles;
+  for (std::size_t i = 0; i < p.soil_count(); ++i) {
+    if (ctx.neighbours.boundary.row(i).size() == 0) continue;  // far from every solid
+    for (const auto& s : surfaces_) {
+      const auto behind = behind_surface(s.polyline, p.position[i], s.thickness);
+      if (!behind || behind->depth <= limits.max_penetration) continue;
+      return HealthViolation{
+          i, fmt::format("position ({:.4g}, {:.4g}) m lies {:.3g} m behind boundary '{}'",
+                         p.position[i].x(), p.position[i].y(), behind->depth, s.name),
+          "the dummy particles could not hold the soil back: lower time.cfl, or give the "
+          "boundary more layers (boundaries.NAME.layers)"};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace sphwall

@@ -6,16 +6,30 @@
 // component in the surface frame negated), so the wall carries no shear traction.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "physics/effect.hpp"
 
 namespace sphwall {
 
 class DummyBoundary final : public Effect {
  public:
-  explicit DummyBoundary(double beta_max) : beta_max_(beta_max) {}
+  // One fixed boundary surface, for the penetration check: soil must not get behind it.
+  struct Surface {
+    std::string name;
+    std::vector<Vec2> polyline;
+    double thickness;  // of its dummy layers, m
+  };
+
+  explicit DummyBoundary(double beta_max, std::vector<Surface> surfaces = {})
+      : beta_max_(beta_max), surfaces_(std::move(surfaces)) {}
   std::string_view name() const override { return "dummy_boundary"; }
   bool uses(Phase p) const override { return p == Phase::Prepare; }
   void prepare(StepContext& ctx) override;
+  // Penetration: a soil particle next to dummies lying behind a surface by more than the bound.
+  std::optional<HealthViolation> check_health(const StepContext& ctx,
+                                              const HealthLimits& limits) const override;
 
   // v_B for one pair (exposed for tests).
   Vec2 dummy_velocity(const Vec2& x_soil, const Vec2& v_soil, const Vec2& x_dummy,
@@ -24,6 +38,7 @@ class DummyBoundary final : public Effect {
 
  private:
   double beta_max_;
+  std::vector<Surface> surfaces_;
 };
 
 // σ_B of the in-plane stress for a dummy with the given mirror map across the surface.

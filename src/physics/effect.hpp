@@ -2,6 +2,7 @@
 // supplies the formula; the integrator owns the loop order and calls only declared phases.
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -9,6 +10,8 @@
 #include "core/neighbour_grid.hpp"
 #include "core/particles.hpp"
 #include "core/series_column.hpp"
+#include "physics/effect_state.hpp"
+#include "physics/health_violation.hpp"
 
 namespace sphwall {
 
@@ -45,6 +48,15 @@ class Effect {
   // Columns this effect adds to the time series, and their values now.
   virtual std::vector<SeriesColumn> series_columns() const { return {}; }
   virtual void append_series(std::vector<double>& /*row*/) const {}
+  // Health check after a step (integrators/health_checks.hpp) for what only this effect knows,
+  // e.g. soil inside its solid. Cheap: once per step, over particles next to the effect's solid.
+  virtual std::optional<HealthViolation> check_health(const StepContext&,
+                                                      const HealthLimits&) const {
+    return std::nullopt;
+  }
+  // State carried from step to step, for checkpoints. Stateless effects keep the defaults.
+  virtual void save_state(EffectState& /*out*/) const {}
+  virtual void restore_state(const EffectState& /*in*/) {}
 };
 
 }  // namespace sphwall

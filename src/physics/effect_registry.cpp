@@ -40,7 +40,11 @@ std::vector<ActiveEffect> build_effects(const Scene& scene, const ParticleSet& p
                                         const Bodies& bodies) {
   std::vector<ActiveEffect> out;
   if (!scene.boundaries.empty()) {
-    out.push_back({std::make_unique<DummyBoundary>(scene.beta_max),
+    std::vector<DummyBoundary::Surface> surfaces;
+    for (const auto& b : scene.boundaries) {
+      surfaces.push_back({b.name, b.polyline, b.layers * scene.dx});
+    }
+    out.push_back({std::make_unique<DummyBoundary>(scene.beta_max, std::move(surfaces)),
                    "implied by [boundaries]"});
   }
   out.push_back({std::make_unique<Continuity>(), "core"});

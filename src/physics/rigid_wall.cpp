@@ -4,7 +4,10 @@
 #include <limits>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "core/parallel.hpp"
+#include "scene/geometry.hpp"
 
 namespace sphwall {
 
@@ -149,6 +152,70 @@ void RigidWall::append_series(std::vector<double>& row) const {
                    s.thrust_height, s.base_normal, s.base_friction}) {
     row.push_back(v);
   }
+}
+
+std::optional<HealthViolation> RigidWall::check_health(const StepContext& ctx,
+                                                       const HealthLimits& limits) const {
+  const ParticleSet& p = ctx.particles;
+  const std::vector<Vec2> world = outline();
+  for (std::size_t i = 0; i < p.soil_count(); ++i) {
+    bool near_wall = false;
+    for (const auto& e : ctx.neighbours.boundary.row(i)) {
+      near_wall = near_wall || (static_cast<std::size_t>(e.j) >= first_ &&
+                                static_cast<std::size_t>(e.j) < end_);
+    }
+    if (!near_wall || !point_in_polygon(world, p.position[i])) continue;
+    const double depth = nearest_edge(world, p.position[i]).distance;
+    if (depth <= limits.max_penetration) continue;
+    return HealthViolation{
+        i, fmt::format("position ({:.4g}, {:.4g}) m lies {:.3g} m inside wall '{}'",
+                       p.position[i].x(), p.position[i].y(), depth, spec_.name),
+        "the soil-wall contact could not hold the load: lower time.cfl, or raise "
+        "walls." + spec_.name + ".contact_distance_over_dx"};
+  }
+  return std::nullopt;
+}
+
+void RigidWall::save_state(EffectState& out) const {
+  out.arrays["body"] = {body_.position.x(), body_.position.y(), body_.angle, body_.velocity.x(),
+                        body_.velocity.y(), body_.angular_velocity, body_.force.x(),
+                        body_.force.y(), body_.torque,
+                        body_.motion == WallMotion::Fixed ? 1.0 : 0.0};
+  out.arrays["gauge_zero"] = {initial_position_.x(), initial_position_.y(), initial_angle_,
+                              zeroed_ ? 1.0 : 0.0};
+  out.arrays["load"] = {load_.force.x(), load_.force.y(), load_.torque, load_.horizontal_moment};
+  out.arrays["base_result"] = {base_result_.force.x(), base_result_.force.y(), base_result_.torque,
+                               base_result_.normal, base_result_.friction,
+                               static_cast<double>(base_result_.points_in_contact)};
+  out.arrays["base_stretch"] = base_.tangential_stretch();
+  out.arrays["time"] = {time_};
+}
+
+void RigidWall::restore_state(const EffectState& in) {
+  const auto& b = in.get("body", 10);
+  body_.position = {b[0], b[1]};
+  body_.angle = b[2];
+  body_.velocity = {b[3], b[4]};
+  body_.angular_velocity = b[5];
+  body_.force = {b[6], b[7]};
+  body_.torque = b[8];
+  body_.motion = b[9] != 0.0 ? WallMotion::Fixed : WallMotion::Free;
+  const auto& z = in.get("gauge_zero", 4);
+  initial_position_ = {z[0], z[1]};
+  initial_angle_ = z[2];
+  zeroed_ = z[3] != 0.0;
+  const auto& l = in.get("load", 4);
+  load_.force = {l[0], l[1]};
+  load_.torque = l[2];
+  load_.horizontal_moment = l[3];
+  const auto& r = in.get("base_result", 6);
+  base_result_.force = {r[0], r[1]};
+  base_result_.torque = r[2];
+  base_result_.normal = r[3];
+  base_result_.friction = r[4];
+  base_result_.points_in_contact = static_cast<int>(r[5]);
+  base_.set_tangential_stretch(in.get("base_stretch", base_.tangential_stretch().size()));
+  time_ = in.get("time", 1)[0];
 }
 
 }  // namespace sphwall

@@ -45,6 +45,12 @@ class RigidWall final : public Effect {
   void add_forces(StepContext& ctx) override;
   std::vector<SeriesColumn> series_columns() const override;
   void append_series(std::vector<double>& row) const override;
+  // Penetration: a soil particle inside the wall deeper than the bound.
+  std::optional<HealthViolation> check_health(const StepContext& ctx,
+                                              const HealthLimits& limits) const override;
+  // Body, base springs, gauge zero and last loads (what the next step starts from).
+  void save_state(EffectState& out) const override;
+  void restore_state(const EffectState& in) override;
 
   const RigidBody& body() const { return body_; }
   const WallShape& shape() const { return shape_; }

@@ -91,6 +91,28 @@ ParameterTable::ParameterTable() {
         0.0, 1e5);
   range(b.add("time.cfl", T::Real, "-", "0.1", "Courant number C in dt = C h / (c + |v|max)"),
         0.0, 0.5, true);
+  range(b.add("time.checkpoint_interval", T::Real, "s", "0.0",
+              "simulated time between restart checkpoints (OUT/checkpoint.h5); 0: with every "
+              "frame"),
+        0.0, 1e5);
+
+  range(b.add("health.max_compression", T::Real, "-", "0.3",
+              "a run fails (exit 3) when a soil particle's density exceeds rho0 by more than this "
+              "fraction"),
+        0.0, kInf, true);
+  range(b.add("health.max_expansion", T::Real, "-", "0.9",
+              "a run fails (exit 3) when a soil particle's density falls below rho0 by more than "
+              "this fraction (loose particles of a splash thin out harmlessly, hence the wide "
+              "default)"),
+        0.0, 1.0);
+  range(b.add("health.min_dt_fraction", T::Real, "-", "0.001",
+              "a run fails (exit 3) when the stable time step falls below this fraction of the "
+              "initial one"),
+        0.0, 1.0);
+  range(b.add("health.max_penetration_over_dx", T::Real, "-", "0.5",
+              "a run fails (exit 3) when a soil particle lies deeper than this many dx inside the "
+              "wall or behind a fixed boundary"),
+        0.0, 100.0);
 
   {
     auto& s = b.add("effects", T::ChoiceList, "-", "[\"gravity\", \"artificial_viscosity\"]",

@@ -80,6 +80,13 @@ struct Scene {
   double output_interval = 0.0;
   double series_interval = 0.0;
   double cfl = 0.1;
+  double checkpoint_interval = 0.0;  // 0: with every frame
+
+  // Health-check bounds ([health]).
+  double max_compression = 0.3;  // ρ ≤ (1 + this) ρ0
+  double max_expansion = 0.9;    // ρ ≥ (1 − this) ρ0
+  double min_dt_fraction = 1e-3;
+  double max_penetration_over_dx = 0.5;
 
   std::vector<std::string> effects;  // as listed (without "none")
   bool has_effect(const std::string& name) const;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scene/geometry.hpp"
+#include "scene/memory_estimate.hpp"
 #include "scene/overrides.hpp"
 #include "scene/validate.hpp"
 
@@ -55,6 +56,11 @@ struct SceneBuilder {
     s.output_interval = real("time.output_interval");
     s.series_interval = real("time.series_interval");
     s.cfl = real("time.cfl");
+    s.checkpoint_interval = real("time.checkpoint_interval");
+    s.max_compression = real("health.max_compression");
+    s.max_expansion = real("health.max_expansion");
+    s.min_dt_fraction = real("health.min_dt_fraction");
+    s.max_penetration_over_dx = real("health.max_penetration_over_dx");
     for (const auto& e : *node("effects").as_array()) {
       const auto name = e.value<std::string>().value();
       if (name != "none") s.effects.push_back(name);
@@ -258,6 +264,11 @@ Scene load_table(toml::table root, const std::string& name, const std::vector<st
   SceneBuilder builder{root, name, errors};
   Scene scene = builder.build();
   if (!errors.empty()) throw SceneError(errors);
+  // Before any particle is allocated.
+  if (auto e = check_memory(scene, location_of(*root.at_path("sph.dx").node(), name),
+                            available_memory_bytes())) {
+    throw SceneError({*e});
+  }
   scene.source = name;
   scene.resolved = std::move(root);
   return scene;

@@ -1,0 +1,22 @@
+// A state the solver must not continue from, found by a health check after a step: which soil
+// particle, what quantity, and the likely cause with the scene key to change.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace sphwall {
+
+struct HealthViolation {
+  std::size_t particle = 0;
+  std::string quantity;      // e.g. "non-finite velocity", "penetration of wall 'w' by 0.7 dx"
+  std::string likely_cause;  // e.g. "CFL 0.4 too large for E = 5e6 Pa: lower time.cfl"
+};
+
+// Limits of the health checks (scene table [health]).
+struct HealthLimits {
+  double min_dt_fraction = 1e-3;        // Δt may not fall below this × the first step's Δt
+  double max_penetration = 0.0;         // m a soil particle may lie inside a solid
+};
+
+}  // namespace sphwall

@@ -1,0 +1,206 @@
+// Checkpoint and restart, and determinism: a run killed mid-way (SIGKILL) and resumed, a run
+// stopped by SIGTERM and resumed, and runs on 1 and 2 threads all give bit-identical output to
+// one uninterrupted run. The scene is the rigid wall on sand (wall effect state, base springs,
+// Drucker–Prager soil), coarse so that each run takes a few seconds.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "run_command.hpp"
+#include "run_folder_compare.hpp"
+#include "summary_file.hpp"
+
+namespace sphwall {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_sphwall;
+
+const std::string kSets =
+    " --quiet --set sph.dx=0.1 --set time.end=1.5 --set time.checkpoint_interval=0.05";
+
+std::string scene() {
+  return (testing::source_dir() / "cases" / "verification" / "wall_earth_pressure.toml").string();
+}
+
+// The run every other is compared with. Each test runs in its own process, so it is made once
+// per build of the executable (stamped with its modification time) and shared through the
+// scratch folder; made under a temporary name and renamed, as tests may run in parallel.
+fs::path reference_run() {
+  const fs::path dir = fs::path(SPHWALL_TEST_OUTPUT_DIR) / "restart" / "reference";
+  const std::string stamp =
+      std::to_string(fs::last_write_time(SPHWALL_EXECUTABLE).time_since_epoch().count());
+  if (testing::file_bytes(dir / "stamp") == stamp) return dir;
+  const fs::path tmp = testing::scratch_dir("restart/reference.tmp-" + std::to_string(getpid()));
+  const auto r = run_sphwall("run " + scene() + " -o " + tmp.string() + kSets + " --threads 1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::ofstream(tmp / "stamp") << stamp;
+  std::error_code ec;
+  if (testing::file_bytes(dir / "stamp") != stamp) fs::remove_all(dir, ec);
+  fs::rename(tmp, dir, ec);
+  if (ec) fs::remove_all(tmp, ec);  // another test made it first
+  return dir;
+}
+
+pid_t start_run(const fs::path& out) {
+  const std::string command = "exec " + std::string(SPHWALL_EXECUTABLE) + " run " + scene() +
+                              " -o " + out.string() + kSets + " >/dev/null 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Simulated time of the last row in series.csv (flushed with each frame), or −1.
+double last_series_time(const fs::path& out) {
+  std::ifstream in(out / "series.csv");
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  try {
+    return std::stod(last.substr(0, last.find(',')));
+  } catch (...) {
+    return -1.0;
+  }
+}
+
+// Starts a run, waits until it has passed `time` (after the wall's release at 0.4 s), sends
+// `signal` and returns the wait status.
+int interrupt_run(const fs::path& out, double time, int signal) {
+  const pid_t pid = start_run(out);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return status;  // ended on its own: too fast
+    if (last_series_time(out) >= time) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, signal);
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(Restart, KilledMidwayAndResumedIsBitIdentical) {
+  const fs::path reference = reference_run();
+  const fs::path out = testing::scratch_dir("restart/killed");
+  const int status = interrupt_run(out, 0.6, SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+      << "the run ended before it could be killed";
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
+
+  const auto resumed = run_sphwall("run --resume " + out.string() + " --quiet");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const auto summary = testing::read_summary(out);
+  EXPECT_GT(summary["resumed_from"]["time"].get<double>(), 0.4);  // after the wall's release
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+  testing::expect_identical_runs(reference, out);
+}
+
+TEST(Restart, SigtermWritesACheckpointAndStopsCleanly) {
+  const fs::path reference = reference_run();
+  const fs::path out = testing::scratch_dir("restart/sigterm");
+  const int status = interrupt_run(out, 0.5, SIGTERM);
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGTERM must end the run through its own exit";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const auto stopped = testing::read_summary(out);
+  EXPECT_EQ(stopped["status"], "interrupted");
+  EXPECT_EQ(stopped["signal"], SIGTERM);
+  EXPECT_LT(stopped["simulated_time"].get<double>(), 1.5);
+
+  const auto resumed = run_sphwall("run --resume " + out.string() + " --quiet --threads 2");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NEAR(testing::read_summary(out)["resumed_from"]["time"].get<double>(),
+              stopped["simulated_time"].get<double>(), 1e-12);
+  testing::expect_identical_runs(reference, out);
+}
+
+TEST(Determinism, OneAndTwoThreadsAreBitIdentical) {
+  const fs::path reference = reference_run();
+  const fs::path out = testing::scratch_dir("restart/two_threads");
+  const auto r = run_sphwall("run " + scene() + " -o " + out.string() + kSets + " --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(testing::read_summary(out)["threads"], 2);
+  testing::expect_identical_runs(reference, out);
+}
+
+// The comparison itself can fail: another friction gives other frames and series.
+TEST(Determinism, TheComparisonSeesADifferentRun) {
+  const fs::path reference = reference_run();
+  const fs::path out = testing::scratch_dir("restart/other");
+  const auto r = run_sphwall("run " + scene() + " -o " + out.string() + kSets +
+                             " --set walls.retaining.base_friction=0.14");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(testing::file_bytes(reference / "vtu" / "particles_000010.vtu"),
+            testing::file_bytes(out / "vtu" / "particles_000010.vtu"));
+  EXPECT_NE(testing::series_dataset(reference / "series.h5", "wall_dx"),
+            testing::series_dataset(out / "series.h5", "wall_dx"));
+}
+
+// --resume refuses, with exit 2 and the file named, whatever it cannot continue from.
+class ResumeRefusal : public ::testing::Test {
+ protected:
+  fs::path copy_of_reference(const std::string& name) {
+    const fs::path out = testing::scratch_dir("restart/refuse_" + name);
+    fs::copy(reference_run(), out, fs::copy_options::recursive);
+    return out;
+  }
+  void expect_refused(const fs::path& out, const std::string& file, const std::string& text) {
+    const auto before = testing::file_bytes(out / "summary.json");
+    const auto r = run_sphwall("run --resume " + out.string() + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find((out / file).string() + ":1:1: error: "), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(text), std::string::npos) << r.output;
+    EXPECT_EQ(testing::file_bytes(out / "summary.json"), before) << "nothing may be rewritten";
+  }
+};
+
+TEST_F(ResumeRefusal, MissingCheckpoint) {
+  const fs::path out = copy_of_reference("missing");
+  fs::remove(out / "checkpoint.h5");
+  expect_refused(out, "checkpoint.h5", "missing");
+}
+
+TEST_F(ResumeRefusal, HalfWrittenCheckpoint) {
+  const fs::path out = copy_of_reference("half_written");
+  const auto bytes = testing::file_bytes(out / "checkpoint.h5");
+  std::ofstream(out / "checkpoint.h5", std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  expect_refused(out, "checkpoint.h5", "half-written");
+}
+
+TEST_F(ResumeRefusal, CheckpointOfAnotherScene) {
+  const fs::path out = copy_of_reference("other_scene");
+  const fs::path other = testing::scratch_dir("restart/refuse_other_source");
+  ASSERT_EQ(run_sphwall("run " + (testing::source_dir() / "tests" / "scenes" / "tiny_block.toml")
+                            .string() + " -o " + other.string() + " --quiet").exit_code, 0);
+  fs::copy_file(other / "checkpoint.h5", out / "checkpoint.h5",
+                fs::copy_options::overwrite_existing);
+  expect_refused(out, "checkpoint.h5", "another scene");
+}
+
+TEST_F(ResumeRefusal, EditedResolvedScene) {
+  const fs::path out = copy_of_reference("edited");
+  std::ofstream(out / "scene.resolved.toml", std::ios::app) << "# edited\n";
+  expect_refused(out, "checkpoint.h5", "was edited");
+}
+
+TEST(ResumeRefusalArguments, SceneFileWithResume) {
+  const auto r = run_sphwall("run " + scene() + " --resume " + reference_run().string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("give no scene file"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace sphwall
