@@ -9,6 +9,7 @@ add_executable(unit_tests
   test_checkpoint_file.cpp
   test_drucker_prager.cpp
   test_kernel.cpp
+  test_memory_estimate.cpp
   test_neighbour_search.cpp
   test_output_files.cpp
   test_rigid_wall.cpp

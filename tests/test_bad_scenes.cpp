@@ -53,7 +53,7 @@ TEST_P(BadScene, RefusedWithLocationAndNothingWritten) {
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, ::testing::ValuesIn(bad_scene_names()));
 
-TEST(BadScene, CorpusHasAtLeastTenMistakes) { EXPECT_GE(bad_scene_names().size(), 10u); }
+TEST(BadScene, CorpusHasAtLeastThirtyMistakes) { EXPECT_GE(bad_scene_names().size(), 30u); }
 
 // An output folder that cannot be created: exit 2 naming the folder and what to do, and the
 // scene is not run.

@@ -151,8 +151,9 @@ ParameterTable::ParameterTable() {
 
   b.add("materials.*.model", T::Choice, "-", std::nullopt, "constitutive model").choices = {
       "linear_elastic", "drucker_prager"};
-  range(b.add("materials.*.density", T::Real, "kg/m^3", std::nullopt, "initial density ρ0"), 0.0,
-        30000.0, true);
+  // From 100 kg/m³: a soil lighter than that is a value in g/cm³ or t/m³.
+  range(b.add("materials.*.density", T::Real, "kg/m^3", std::nullopt, "initial density ρ0"),
+        100.0, 30000.0);
   range(b.add("materials.*.youngs_modulus", T::Real, "Pa", std::nullopt, "Young's modulus E"), 0.0,
         1e12, true);
   range(b.add("materials.*.poisson_ratio", T::Real, "-", std::nullopt, "Poisson's ratio ν"), 0.0,

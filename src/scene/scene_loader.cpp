@@ -47,7 +47,8 @@ struct SceneBuilder {
     s.description = text("description");
     s.domain = {point(node("domain.min")), point(node("domain.max"))};
     if (!(s.domain.max.x() > s.domain.min.x() && s.domain.max.y() > s.domain.min.y())) {
-      fail(node("domain.max"), "domain.max must lie above and right of domain.min");
+      fail(node("domain.max"), "domain.max must lie above and right of domain.min; give min the "
+                               "lower-left and max the upper-right corner");
     }
     s.dx = real("sph.dx");
     s.h_over_dx = real("sph.h_over_dx");
@@ -247,8 +248,11 @@ struct SceneBuilder {
     bool found = false;
     for (const auto& r : s.regions) found = found || r.name == s.validation_region;
     if (!found) {
-      fail(node("validation.region"),
-           fmt::format("validation '{}' needs `region` to name one of the [regions.NAME] tables",
+      // An omitted region has no place in the file: point at the kind that needs it.
+      const auto& region = node("validation.region");
+      fail(region.source().begin.line > 0 ? region : node("validation.kind"),
+           fmt::format("validation '{}' needs `region` to name one of the [regions.NAME] tables; "
+                       "add region = \"NAME\" under [validation]",
                        s.validation_kind));
     }
   }

@@ -138,8 +138,15 @@ struct Checker {
 
   void check_value(const ParamSpec& s, const std::string& key, toml::node& n) {
     const auto wrong_type = [&] {
-      fail(n, fmt::format("'{}' must be {} ({}), got {}", key, s.type_text(), describe(s),
-                          type_name(n.type())));
+      // A quoted number with a unit ("5 cm") is the usual cause: say how to write it.
+      const bool number_as_text = n.is_string() && (s.type == ParamType::Real ||
+                                                    s.type == ParamType::Integer);
+      fail(n, fmt::format("'{}' must be {} ({}), got {}{}", key, s.type_text(), describe(s),
+                          type_name(n.type()),
+                          number_as_text ? fmt::format("; write the value in {} as a plain "
+                                                       "number, without quotes or unit",
+                                                       s.unit)
+                                         : std::string()));
     };
     switch (s.type) {
       case ParamType::Real: {
@@ -226,7 +233,9 @@ struct Checker {
         return;
       }
       if (last_t < 0.0 && t != 0.0) {
-        fail(item, fmt::format("'{}' must start at t = 0, starts at {:g}", key, t));
+        fail(item, fmt::format("'{}' must start at t = 0, starts at {:g}; add a first pair "
+                               "[0.0, value]",
+                               key, t));
       }
       check_range(s, key, item, v);
       last_t = t;
