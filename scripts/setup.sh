@@ -17,6 +17,7 @@ packages=(
   libmstch-dev libboost-dev
   nlohmann-json3-dev
   chromium
+  clang libclang-rt-14-dev
 )
 
 missing=()

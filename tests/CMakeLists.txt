@@ -38,3 +38,35 @@ gtest_discover_tests(command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS comman
                      ENVIRONMENT "OMP_NUM_THREADS=1")
 add_subdirectory(render)
 
+# Scene-loader fuzzing (label "fuzz") needs clang with libFuzzer: a separate build under
+# build/fuzz, only when a clang that links -fsanitize=fuzzer is found. A short bounded run,
+# seeded from cases/ and the bad-scene corpus.
+find_program(SPHWALL_CLANGXX NAMES clang++-14 clang++)
+if(SPHWALL_CLANGXX)
+  set(probe_dir ${CMAKE_BINARY_DIR}/fuzz-probe)
+  file(WRITE ${probe_dir}/probe.cpp
+       "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }\n")
+  execute_process(COMMAND ${SPHWALL_CLANGXX} -fsanitize=fuzzer,address probe.cpp -o probe
+                  WORKING_DIRECTORY ${probe_dir} RESULT_VARIABLE probe_result OUTPUT_QUIET
+                  ERROR_QUIET)
+  if(NOT probe_result EQUAL 0)
+    message(STATUS "fuzz: ${SPHWALL_CLANGXX} cannot link libFuzzer (libclang-rt-14-dev missing?); no fuzz test")
+    unset(SPHWALL_CLANGXX CACHE)
+  endif()
+endif()
+if(SPHWALL_CLANGXX)
+  include(ExternalProject)
+  ExternalProject_Add(scene_loader_fuzz
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${CMAKE_BINARY_DIR}/fuzz
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${SPHWALL_CLANGXX} -DCMAKE_BUILD_TYPE=Release
+               -DSPHWALL_SOURCE_DIR=${CMAKE_SOURCE_DIR}
+    BUILD_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> --parallel 1
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND "")
+  set(fuzz_dir ${CMAKE_BINARY_DIR}/fuzz)
+  add_test(NAME fuzz.scene_loader
+    COMMAND sh -c "mkdir -p corpus && exec ./scene_loader_fuzz -max_total_time=20 -rss_limit_mb=1024 -print_final_stats=1 corpus ${CMAKE_SOURCE_DIR}/cases ${CMAKE_SOURCE_DIR}/tests/bad_scenes ${CMAKE_SOURCE_DIR}/tests/scenes"
+    WORKING_DIRECTORY ${fuzz_dir})
+  set_tests_properties(fuzz.scene_loader PROPERTIES LABELS fuzz TIMEOUT 120)
+endif()
