@@ -31,10 +31,18 @@ target_link_libraries(command_tests PRIVATE sphwall_solver GTest::gtest GTest::g
 target_compile_definitions(command_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS})
 add_dependencies(command_tests sphwall)
 
+# Stability suite: coarse, short versions of the hard cases with every health check on.
+add_executable(stability_tests test_stability.cpp)
+target_link_libraries(stability_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)
+target_compile_definitions(stability_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS})
+add_dependencies(stability_tests sphwall)
+
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # Solver runs use one thread each so that ctest's parallel jobs do not oversubscribe the cores.
 gtest_discover_tests(command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS command
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
+gtest_discover_tests(stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stability
                      ENVIRONMENT "OMP_NUM_THREADS=1")
 add_subdirectory(render)
 

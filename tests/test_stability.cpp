@@ -1,0 +1,137 @@
+// Stability suite (label "stability"): coarse, short versions of the hard cases, each run with
+// every health check on (integrators/health_checks.hpp: a failed check ends the run with exit
+// 3 and status "numerical_failure") and checked against a physical bound.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "run_command.hpp"
+#include "run_folder_compare.hpp"
+#include "summary_file.hpp"
+
+namespace sphwall {
+namespace {
+
+using testing::has_effect;
+using testing::read_summary;
+using testing::run_sphwall;
+
+nlohmann::json run_healthy(const std::string& scene, const std::string& name,
+                           const std::string& sets) {
+  const auto file = testing::source_dir() / "cases" / scene;
+  const auto out = testing::scratch_dir("stability/" + name);
+  const auto r = run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet " + sets);
+  EXPECT_EQ(r.exit_code, 0) << r.output;  // 3 would name the failed health check
+  auto s = read_summary(out);
+  EXPECT_EQ(s["status"], "completed");
+  return s;
+}
+
+// Rigid-body equilibrium of a wall at rest: the base carries the weight M g(t) plus the
+// soil's downward load, and the friction the soil's horizontal thrust, below μ N.
+void expect_wall_in_equilibrium(const nlohmann::json& wall, double g, double mu) {
+  const double weight = wall["mass_kg_per_m"].get<double>() * g;
+  const double normal = wall["final_base_normal_N_per_m"];
+  const double friction = wall["final_base_friction_N_per_m"];
+  const double thrust_x = wall["final_thrust_x_N_per_m"];
+  EXPECT_NEAR(normal, weight - wall["final_thrust_y_N_per_m"].get<double>(), 0.01 * normal);
+  EXPECT_NEAR(friction, -thrust_x, 0.02 * std::abs(thrust_x) + 0.001 * normal);
+  EXPECT_LE(std::abs(friction), mu * normal * 1.001);
+  EXPECT_LT(std::abs(wall["final_velocity_x_m_per_s"].get<double>()), 1e-3);
+}
+
+// The default case, the cohesive (c = 23.9 kPa) 14 m slope behind the μ = 0.3 wall, gravity
+// ramped 1 g → 3 g, at dx = 0.5 m (580 soil particles). Cohesion brings in the artificial
+// stress. Bounds: the failed slope comes to rest (kinetic energy below 0.1 % of its peak); the
+// peak kinetic energy is below the potential energy the soil could release falling the slope's
+// whole height at 3 g (energy cannot be created); the wall ends in equilibrium on its base.
+TEST(Stability, CohesiveSlopeUnderTheThreeGRamp) {
+  const auto s = run_healthy("paper/ramp_3g.toml", "ramp_3g", "--set sph.dx=0.5");
+  EXPECT_TRUE(has_effect(s, "artificial_stress"));
+  const double soil = s["particles"]["soil"].get<double>();
+  const double mass = soil * 0.5 * 0.5 * 1330.0;  // kg/m
+  const double peak = s["health"]["peak_kinetic_energy"];
+  EXPECT_LT(peak, mass * 3.0 * 9.81 * 14.0);
+  EXPECT_GT(peak, 0.0);
+  EXPECT_GT(s["health"]["min_pair_distance_over_dx"].get<double>(), 0.1);
+  expect_wall_in_equilibrium(s["wall"], 3.0 * 9.81, 0.3);
+}
+
+// μ = 0.1: the 3 g slope pushes the wall metres along its base (design checks say it must
+// slide: F_s < 1) without overturning, and it comes to rest in equilibrium.
+TEST(Stability, LowFrictionWallSlidesAndComesToRest) {
+  const auto s = run_healthy("paper/ramp_3g_mu010.toml", "ramp_3g_mu010", "--set sph.dx=0.5");
+  const auto& wall = s["wall"];
+  EXPECT_GT(wall["final_displacement_x_m"].get<double>(), 1.0);
+  EXPECT_LT(std::abs(wall["max_abs_tilt_deg"].get<double>()), 5.0);
+  EXPECT_TRUE(s["design_checks"]["simulated"]["slid"].get<bool>());
+  expect_wall_in_equilibrium(wall, 3.0 * 9.81, 0.1);
+}
+
+// A tall column, a = H0/L0 = 0.2/0.05 = 4, at dx = 5 mm (400 particles). Lube et al. (2005)
+// give (L∞ − L0)/L0 ≈ 1.9 a^(2/3) = 4.79 for a > 1.8 (sand, φ ≈ 30°); the φ = 21.9° continuum
+// may run further (as at a = 0.5), so the bound is 0.7 to 1.5 times that. It must come to rest
+// and end far lower than it started.
+TEST(Stability, TallColumnCollapse) {
+  const auto s = run_healthy(
+      "validation/column_collapse.toml", "tall_column",
+      "--set sph.dx=0.005 --set regions.column.polygon=[[0.0,0.0],[0.05,0.0],[0.05,0.2],[0.0,0.2]]"
+      " --set boundaries.tank.polyline=[[0.0,0.3],[0.0,0.0],[0.6,0.0]]"
+      " --set domain.max=[0.62,0.32] --set time.end=0.7");
+  const auto& v = s["validation"];
+  EXPECT_DOUBLE_EQ(v["aspect_ratio"].get<double>(), 4.0);
+  const double lube = 1.9 * std::pow(4.0, 2.0 / 3.0);
+  EXPECT_GT(v["normalised_runout_thick"].get<double>(), 0.7 * lube);
+  EXPECT_LT(v["normalised_runout_thick"].get<double>(), 1.5 * lube);
+  EXPECT_LT(v["final_height_m"].get<double>(), 0.5 * 0.2);
+  EXPECT_LT(v["kinetic_energy_final_over_peak"].get<double>(), 1e-3);
+}
+
+// An elastic column started in its geostatic state (σyy = −ρ g (H − y), K0 = ν/(1 − ν)) and
+// held for 10 s with no damping but the artificial viscosity: it must not creep. No particle
+// may move by more than 0.1 dx; the kinetic energy (every 0.01 s) never exceeds 1 % of the
+// column's elastic strain energy ρ² g² H³ / (6 M) (per unit thickness, width 1 m; measured
+// 0.8 %, the lattice's first adjustment next to the walls), and its ringing decays: the
+// largest value of the last second is below that of the second second (measured 0.021 vs 0.033).
+TEST(Stability, GeostaticColumnDoesNotCreepInTenSeconds) {
+  const double dx = 0.1;
+  const auto s = run_healthy(
+      "verification/geostatic_column.toml", "geostatic_10s",
+      "--set sph.dx=0.1 --set initial_stress.method=k0"
+      " --set effects=[\\\"gravity\\\",\\\"artificial_viscosity\\\"] --set time.end=10"
+      " --set time.output_interval=1.0 --set time.series_interval=0.01");
+  EXPECT_DOUBLE_EQ(s["simulated_time"].get<double>(), 10.0);
+  EXPECT_LT(s["health"]["final_max_displacement_m"].get<double>(), 0.1 * dx);
+  const double e = 5.0e6, nu = 0.3, rho = 2000.0, g = 9.81, h = 1.0;
+  const double m = e * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
+  const double strain_energy = rho * rho * g * g * h * h * h / (6.0 * m);
+  const auto ke = testing::series_dataset(
+      std::filesystem::path(SPHWALL_TEST_OUTPUT_DIR) / "stability" / "geostatic_10s" / "series.h5",
+      "kinetic_energy");
+  ASSERT_GT(ke.size(), 1000u);  // rows every 0.01 s
+  EXPECT_LT(*std::max_element(ke.begin(), ke.end()), 1e-2 * strain_energy);
+  const double second = *std::max_element(ke.begin() + 100, ke.begin() + 200);
+  const double last = *std::max_element(ke.end() - 100, ke.end());
+  EXPECT_LT(last, second);
+}
+
+// The largest Courant number the parameter table allows (time.cfl ≤ 0.5) on the column
+// collapse at dx = 8 mm: the run stays healthy, comes to rest and deposits as at C = 0.2.
+TEST(Stability, LargestAllowedCflNumber) {
+  const std::string sets = "--set sph.dx=0.008";
+  const auto s = run_healthy("validation/column_collapse.toml", "cfl_max",
+                             sets + " --set time.cfl=0.5");
+  const auto ref = run_healthy("validation/column_collapse.toml", "cfl_ref",
+                               sets + " --set time.cfl=0.2");
+  EXPECT_LT(s["steps"].get<double>(), 0.45 * ref["steps"].get<double>());
+  const auto& v = s["validation"];
+  const auto& r = ref["validation"];
+  EXPECT_LT(v["kinetic_energy_final_over_peak"].get<double>(), 1e-3);
+  EXPECT_NEAR(v["normalised_runout_thick"].get<double>(),
+              r["normalised_runout_thick"].get<double>(), 0.15);
+  EXPECT_NEAR(v["final_height_m"].get<double>(), r["final_height_m"].get<double>(), 2 * 0.008);
+}
+
+}  // namespace
+}  // namespace sphwall
