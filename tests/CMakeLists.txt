@@ -11,6 +11,7 @@ add_executable(unit_tests
   test_kernel.cpp
   test_memory_estimate.cpp
   test_neighbour_search.cpp
+  test_penetration_check.cpp
   test_output_files.cpp
   test_rigid_wall.cpp
   test_scene_loader.cpp
@@ -74,7 +75,7 @@ if(SPHWALL_CLANGXX)
     INSTALL_COMMAND "")
   set(fuzz_dir ${CMAKE_BINARY_DIR}/fuzz)
   add_test(NAME fuzz.scene_loader
-    COMMAND sh -c "mkdir -p corpus && exec ./scene_loader_fuzz -max_total_time=20 -rss_limit_mb=1024 -print_final_stats=1 corpus ${CMAKE_SOURCE_DIR}/cases ${CMAKE_SOURCE_DIR}/tests/bad_scenes ${CMAKE_SOURCE_DIR}/tests/scenes"
+    COMMAND sh -c "mkdir -p corpus && exec ./scene_loader_fuzz -max_total_time=20 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene.dict -rss_limit_mb=1024 -print_final_stats=1 corpus ${CMAKE_SOURCE_DIR}/cases ${CMAKE_SOURCE_DIR}/tests/bad_scenes ${CMAKE_SOURCE_DIR}/tests/scenes"
     WORKING_DIRECTORY ${fuzz_dir})
   set_tests_properties(fuzz.scene_loader PROPERTIES LABELS fuzz TIMEOUT 120)
 endif()

@@ -196,10 +196,31 @@ TEST_F(ResumeRefusal, EditedResolvedScene) {
   expect_refused(out, "checkpoint.h5", "was edited");
 }
 
-TEST(ResumeRefusalArguments, SceneFileWithResume) {
-  const auto r = run_sphwall("run " + scene() + " --resume " + reference_run().string());
+// The design's form `run SCENE -o OUT --resume`: the scene (with its --set) must be the run's.
+TEST_F(ResumeRefusal, AnotherSceneFile) {
+  const fs::path out = copy_of_reference("another_scene_file");
+  const fs::path tiny = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
+  const auto r = run_sphwall("run " + tiny.string() + " -o " + out.string() + " --resume --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("give no scene file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(tiny.string() + ":1:1: error: differs from the scene of the run"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST_F(ResumeRefusal, SameSceneFileAndSetsAreAccepted) {
+  const fs::path out = copy_of_reference("same_scene_file");
+  const auto r = run_sphwall("run " + scene() + " -o " + out.string() + kSets + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const auto other = run_sphwall("run " + scene() + " -o " + out.string() + kSets +
+                                 " --set time.cfl=0.1 --resume");
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+}
+
+TEST_F(ResumeRefusal, SetWithoutSceneFile) {
+  const fs::path out = copy_of_reference("set_alone");
+  const auto r = run_sphwall("run --resume " + out.string() + " --set time.end=3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("give no --set with --resume"), std::string::npos) << r.output;
 }
 
 }  // namespace

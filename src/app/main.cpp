@@ -19,8 +19,10 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "simulate a scene into an output folder");
   run_cmd->add_option("scene", run.scene, "scene file (TOML); not with --resume");
   run_cmd->add_option("-o,--output", run.output, "output folder");
-  run_cmd->add_option("--resume", run.resume,
-                      "continue the run in this output folder from its checkpoint.h5");
+  auto* resume = run_cmd->add_option(
+      "--resume", run.resume,
+      "continue the run in this output folder (default: -o) from its checkpoint.h5");
+  resume->expected(0, 1);
   run_cmd->add_option("--set", run.overrides, "override a scene value: --set key=value");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
@@ -62,6 +64,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) {
+      if (resume->count() > 0 && run.resume.empty()) run.resume = run.output;
+      if (resume->count() > 0 && run.resume.empty()) {
+        fmt::print(stderr, "error: --resume needs the run's folder: --resume OUT or -o OUT\n");
+        return kBadInput;
+      }
       if (run.resume.empty() && (run.scene.empty() || run.output.empty())) {
         fmt::print(stderr, "error: sphwall run needs SCENE.toml and -o OUT (or --resume OUT)\n");
         return kBadInput;

@@ -111,7 +111,7 @@ int simulate(RunSetup& s, TimeLoop& loop, RunOutput& output, const RunOptions& o
   return kOk;
 }
 
-int finish(RunSetup& s, TimeLoop& loop, RunOutput& output, RunSummary& summary, int code,
+int finish(TimeLoop& loop, RunOutput& output, RunSummary& summary, int code,
            const RunOptions& options, const fs::path& out,
            std::chrono::steady_clock::time_point wall_start,
            std::chrono::steady_clock::time_point loop_start) {
@@ -127,7 +127,6 @@ int finish(RunSetup& s, TimeLoop& loop, RunOutput& output, RunSummary& summary, 
   if (!options.quiet) {
     fmt::print("output: {}\n", fs::absolute(out).lexically_normal().string());
   }
-  (void)s;
   return code;
 }
 
@@ -164,13 +163,16 @@ int fresh_run(const RunOptions& options) {
     loop->initialise();
     output.frame(s.particles, *loop);
     output.record(*loop);
+    // A checkpoint from the start, so that one is kept whenever the run fails or is killed.
+    write_run_checkpoint(options.output / "checkpoint.h5", s.resolved_text, s.scene_source,
+                         s.particles, *loop, output);
     code = simulate(s, *loop, output, options, summary, options.output);
   } catch (const NumericalFailure& e) {
     fmt::print(stderr, "\nerror: {}\n", e.what());
     summary.set_failure(e.what());
     code = kNumericalFailure;
   }
-  return finish(s, *loop, output, summary, code, options, options.output, wall_start, loop_start);
+  return finish(*loop, output, summary, code, options, options.output, wall_start, loop_start);
 }
 
 int resume_run(const RunOptions& options) {
@@ -182,10 +184,11 @@ int resume_run(const RunOptions& options) {
     fmt::print(stderr, "{}:1:1: error: {}\n", file.string(), message);
     return kBadInput;
   };
-  if (!options.scene.empty() || !options.overrides.empty() ||
-      (!options.output.empty() && options.output != out)) {
-    return refuse(out, "--resume continues the run in that folder with its own "
-                       "scene.resolved.toml: give no scene file, --set or other -o with it");
+  if (!options.output.empty() && options.output != out) {
+    return refuse(out, "--resume continues the run in that folder; give no other -o with it");
+  }
+  if (options.scene.empty() && !options.overrides.empty()) {
+    return refuse(out, "--set cannot change a run being resumed; give no --set with --resume");
   }
   std::error_code ec;
   if (!fs::is_directory(out, ec)) {
@@ -202,6 +205,14 @@ int resume_run(const RunOptions& options) {
   RunSetup s;
   try {
     s.scene = load_scene(resolved, {}, params);
+    // A scene file given with --resume must be the one the run was started from.
+    if (!options.scene.empty() &&
+        format_resolved_scene(load_scene(options.scene, options.overrides, params).resolved,
+                              params) != format_resolved_scene(s.scene.resolved, params)) {
+      return refuse(options.scene, "differs from the scene of the run being resumed (" +
+                                       resolved.string() + "); resume without a scene file, or "
+                                       "start a new run in another folder");
+    }
     build(s, params);
   } catch (const SceneError& e) {
     print_diagnostics(e);
@@ -231,7 +242,7 @@ int resume_run(const RunOptions& options) {
   summary.set_resumed(loop->steps(), loop->time());
   const auto loop_start = std::chrono::steady_clock::now();
   const int code = simulate(s, *loop, output, options, summary, out);
-  return finish(s, *loop, output, summary, code, options, out, wall_start, loop_start);
+  return finish(*loop, output, summary, code, options, out, wall_start, loop_start);
 }
 
 }  // namespace

@@ -1,9 +1,6 @@
 #include "integrators/time_loop.hpp"
 
-#include <fmt/format.h>
-
 #include "core/parallel.hpp"
-#include "integrators/numerical_failure.hpp"
 
 namespace sphwall {
 
@@ -43,6 +40,8 @@ TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>
   timers_.push_back({"stress_update", "core"});
   integration_timer_ = timers_.size();
   timers_.push_back({"integration", "core"});
+  health_timer_ = timers_.size();
+  timers_.push_back({"health_checks", "core"});
 }
 
 StepContext TimeLoop::context(double dt) {
@@ -147,6 +146,7 @@ void TimeLoop::step(double max_dt) {
   }
   ++steps_;
   last_dt_ = dt;
+  ScopedTimer timer(timers_[health_timer_]);
   health_.after_step(scan_, ctx, effects_, steps_, stable_time_step(scan_, h, cfl_),
                      reference_dt_);
 }

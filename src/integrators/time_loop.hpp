@@ -88,7 +88,7 @@ class TimeLoop {
   std::size_t steps_ = 0;
   ParticleScan scan_;
   std::vector<PhaseTimer> timers_;  // effects first, in effects_ order, then the solver's own
-  std::size_t neighbour_timer_, stress_timer_, integration_timer_;
+  std::size_t neighbour_timer_, stress_timer_, integration_timer_, health_timer_;
 };
 
 }  // namespace sphwall

@@ -13,7 +13,8 @@ struct HealthViolation {
   std::string likely_cause;  // e.g. "CFL 0.4 too large for E = 5e6 Pa: lower time.cfl"
 };
 
-// Limits of the health checks (scene table [health]).
+// Limits of the checks at the end of a step and in the effects (scene table [health]); the
+// per-particle density and domain bounds travel with the step's scan (ScanLimits).
 struct HealthLimits {
   double min_dt_fraction = 1e-3;        // Δt may not fall below this × the first step's Δt
   double max_penetration = 0.0;         // m a soil particle may lie inside a solid

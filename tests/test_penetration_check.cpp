@@ -1,0 +1,88 @@
+// The penetration checks of the solids' effects (Effect::check_health): a soil particle moved
+// into the wall, or below the ground, beyond the bound is reported with the solid's name; at
+// its place on the lattice it is not.
+#include <gtest/gtest.h>
+
+#include "core/kernel.hpp"
+#include "core/neighbour_grid.hpp"
+#include "physics/effect_registry.hpp"
+#include "run_command.hpp"
+#include "scene/particle_builder.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace sphwall {
+namespace {
+
+struct World {
+  Scene scene;
+  ParticleSet particles;
+  std::vector<ActiveEffect> effects;
+  std::unique_ptr<Kernel> kernel;
+  NeighbourLists neighbours;
+  std::vector<Vec2> pair_velocity;
+
+  World() {
+    const ParameterTable params;
+    scene = load_scene(testing::source_dir() / "cases" / "verification" / "wall_earth_pressure.toml",
+                       {"sph.dx=0.1"}, params);
+    const auto materials = build_materials(scene);
+    Bodies bodies;
+    particles = build_particles(scene, materials, bodies);
+    effects = build_effects(scene, particles, bodies);
+    kernel = make_kernel(scene.kernel, scene.smoothing_length());
+  }
+
+  std::optional<HealthViolation> check(const std::string& effect) {
+    CellGrid grid(grid_box(scene, particles), kernel->support_radius());
+    grid.build(particles.position);
+    build_neighbour_lists(particles.position, particles.soil_count(), grid, *kernel, neighbours);
+    StepContext ctx{particles, neighbours, *kernel, pair_velocity, 0.0, 1e-4};
+    const HealthLimits limits{1e-3, 0.5 * scene.dx};
+    for (const auto& e : effects) {
+      if (e.effect->name() == effect) return e.effect->check_health(ctx, limits);
+    }
+    ADD_FAILURE() << "no effect " << effect;
+    return std::nullopt;
+  }
+
+  // The soil particle closest to `target`.
+  std::size_t nearest_soil(const Vec2& target) const {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < particles.soil_count(); ++i) {
+      if ((particles.position[i] - target).norm() < (particles.position[best] - target).norm()) {
+        best = i;
+      }
+    }
+    return best;
+  }
+};
+
+TEST(PenetrationCheck, SoilInsideTheWall) {
+  World w;  // wall heel at (2, 0), 0.6 m wide, 1.2 m high; soil to its left
+  EXPECT_FALSE(w.check("rigid_wall"));
+  const std::size_t i = w.nearest_soil(Vec2(2.0, 0.5));
+  w.particles.position[i] = Vec2(2.03, 0.5);  // 0.3 dx inside: within the bound
+  EXPECT_FALSE(w.check("rigid_wall"));
+  w.particles.position[i] = Vec2(2.07, 0.5);  // 0.7 dx inside
+  const auto v = w.check("rigid_wall");
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->particle, i);
+  EXPECT_NE(v->quantity.find("inside wall 'retaining'"), std::string::npos) << v->quantity;
+  EXPECT_NE(v->likely_cause.find("walls.retaining.contact_distance_over_dx"), std::string::npos);
+}
+
+TEST(PenetrationCheck, SoilBelowTheGround) {
+  World w;
+  EXPECT_FALSE(w.check("dummy_boundary"));
+  const std::size_t i = w.nearest_soil(Vec2(1.0, 0.0));
+  w.particles.position[i].y() = -0.03;
+  EXPECT_FALSE(w.check("dummy_boundary"));
+  w.particles.position[i].y() = -0.07;
+  const auto v = w.check("dummy_boundary");
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->particle, i);
+  EXPECT_NE(v->quantity.find("behind boundary 'ground'"), std::string::npos) << v->quantity;
+}
+
+}  // namespace
+}  // namespace sphwall
