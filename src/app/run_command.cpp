@@ -87,6 +87,7 @@ int simulate(RunSetup& s, TimeLoop& loop, RunOutput& output, const RunOptions& o
   };
   Progress progress(scene.end_time, stderr);
   const double tiny = 1e-12 * scene.end_time;
+  bool saved = false;  // a checkpoint of the current state is on disk
   try {
     while (loop.time() < scene.end_time - tiny) {
       if (const int signal = stop_requested()) {
@@ -98,10 +99,11 @@ int simulate(RunSetup& s, TimeLoop& loop, RunOutput& output, const RunOptions& o
         return 128 + signal;
       }
       loop.step(std::min(output.next_frame(), scene.end_time) - loop.time());
-      if (output.after_step(s.particles, loop)) write_checkpoint_now();
+      saved = output.after_step(s.particles, loop);
+      if (saved) write_checkpoint_now();
       if (!options.quiet) progress.update(loop.steps(), loop.time());
     }
-    write_checkpoint_now();
+    if (!saved) write_checkpoint_now();
     if (!options.quiet) progress.finish(loop.steps(), loop.time());
   } catch (const NumericalFailure& e) {
     fmt::print(stderr, "\nerror: {}\n", e.what());
