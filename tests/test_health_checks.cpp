@@ -81,6 +81,27 @@ TEST(HealthChecks, PenetrationOfTheFloor) {
   EXPECT_NE(f.output.find("lower time.cfl"), std::string::npos) << f.output;
 }
 
+// A failed run keeps its last checkpoint (here the one of the start); resumed, it fails again
+// at the same step, particle and quantity, as the continuation is bit for bit.
+TEST(HealthChecks, AFailedRunKeepsItsCheckpointAndFailsAlikeOnResume) {
+  const fs::path file = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
+  const fs::path out = testing::scratch_dir("health/failed_resume");
+  const auto first = run_sphwall(
+      "run " + file.string() + " -o " + out.string() +
+      " --quiet --set time.end=0.5 --set effects=[\\\"gravity\\\",\\\"velocity_damping\\\"]"
+      " --set velocity_damping.coefficient=1e6");
+  ASSERT_EQ(first.exit_code, 3) << first.output;
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
+  const auto again = run_sphwall("run --resume " + out.string() + " --quiet");
+  EXPECT_EQ(again.exit_code, 3) << again.output;
+  const auto message = [](const std::string& output) {
+    const auto at = output.find("numerical failure at step ");
+    return at == std::string::npos ? std::string() : output.substr(at, output.find('\n', at) - at);
+  };
+  EXPECT_FALSE(message(first.output).empty());
+  EXPECT_EQ(message(again.output), message(first.output));
+}
+
 // The same block at 1 g and its own stiffness passes every check.
 TEST(HealthChecks, AHealthyRunPasses) {
   const fs::path file = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";

@@ -125,6 +125,16 @@ TEST(Restart, SigtermWritesACheckpointAndStopsCleanly) {
   testing::expect_identical_runs(reference, out);
 }
 
+// Ctrl-C does the same as SIGTERM, with its own exit status.
+TEST(Restart, SigintStopsWithStatus130) {
+  const fs::path out = testing::scratch_dir("restart/sigint");
+  const int status = interrupt_run(out, 0.3, SIGINT);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  EXPECT_EQ(testing::read_summary(out)["status"], "interrupted");
+  EXPECT_TRUE(fs::exists(out / "checkpoint.h5"));
+}
+
 TEST(Determinism, OneAndTwoThreadsAreBitIdentical) {
   const fs::path reference = reference_run();
   const fs::path out = testing::scratch_dir("restart/two_threads");
