@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "simulate a scene into an output folder");
-  run_cmd->add_option("scene", run.scene, "scene file (TOML); with --resume it must be the run's scene");
+  run_cmd->add_option("scene", run.scene,
+                      "scene file (TOML); with --resume it must be the run's scene");
   run_cmd->add_option("-o,--output", run.output, "output folder");
   auto* resume = run_cmd->add_option(
       "--resume", run.resume,
