@@ -20,7 +20,8 @@ inline std::string file_bytes(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-inline std::vector<double> series_dataset(const std::filesystem::path& h5, const std::string& name) {
+inline std::vector<double> series_dataset(const std::filesystem::path& h5,
+                                          const std::string& name) {
   std::vector<double> out;
   const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) return out;

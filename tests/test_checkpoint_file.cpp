@@ -1,11 +1,11 @@
 // OUT/checkpoint.h5 as a file: arrays and texts read back bit for bit, every particle array
 // restored, and whatever is not a whole checkpoint refused with CheckpointError.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <unistd.h>
 
 #include "io/checkpoint_file.hpp"
 #include "io/particle_state.hpp"

@@ -27,8 +27,9 @@ Failure run_until_failure(const std::string& scene, const std::string& name,
   const auto r = run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet " + sets);
   Failure f{r.exit_code, r.output};
   std::smatch m;
-  if (std::regex_search(r.output, m, std::regex("numerical failure at step \\d+, t = ([0-9.e+-]+) s, "
-                                                "particle \\d+: "))) {
+  if (std::regex_search(r.output, m,
+                        std::regex("numerical failure at step \\d+, t = ([0-9.e+-]+) s, "
+                                   "particle \\d+: "))) {
     f.time = std::stod(m[1]);
   }
   if (fs::exists(out / "summary.json")) {
@@ -72,10 +73,10 @@ TEST(HealthChecks, TimeStepCollapse) {
 // A block of E = 100 Pa under 50 g cannot be held by the dummies: it sinks into the floor.
 // The density bound is lifted so that this check is the one that fires.
 TEST(HealthChecks, PenetrationOfTheFloor) {
-  const auto f = run_until_failure(
-      "tiny_block.toml", "penetration",
-      "--set time.end=0.3 --set materials.soil.youngs_modulus=100 "
-      "--set gravity.schedule=[[0.0,50.0]] --set health.max_compression=1e300");
+  const auto f =
+      run_until_failure("tiny_block.toml", "penetration",
+                        "--set time.end=0.3 --set materials.soil.youngs_modulus=100 "
+                        "--set gravity.schedule=[[0.0,50.0]] --set health.max_compression=1e300");
   EXPECT_EQ(f.exit_code, 3) << f.output;
   EXPECT_NE(f.output.find("behind boundary 'floor'"), std::string::npos) << f.output;
   EXPECT_NE(f.output.find("lower time.cfl"), std::string::npos) << f.output;
@@ -106,8 +107,8 @@ TEST(HealthChecks, AFailedRunKeepsItsCheckpointAndFailsAlikeOnResume) {
 TEST(HealthChecks, AHealthyRunPasses) {
   const fs::path file = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
   const fs::path out = testing::scratch_dir("health/healthy");
-  const auto r = run_sphwall("run " + file.string() + " -o " + out.string() +
-                             " --quiet --set time.end=0.2");
+  const auto r =
+      run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet --set time.end=0.2");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 

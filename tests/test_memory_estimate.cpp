@@ -28,8 +28,8 @@ TEST(MemoryEstimate, ParticleCountWithinTenPercentOfTheBuilder) {
 
 TEST(MemoryEstimate, RefusesAtDxWhenBeyondTheMemory) {
   const ParameterTable params;
-  const Scene scene =
-      load_scene(testing::source_dir() / "cases" / "validation" / "column_collapse.toml", {}, params);
+  const Scene scene = load_scene(
+      testing::source_dir() / "cases" / "validation" / "column_collapse.toml", {}, params);
   const double need = estimated_particles(scene) * kBytesPerParticle;
   const SourceLocation at{"scene.toml", 12, 6};
   EXPECT_FALSE(check_memory(scene, at, 2.0 * need));

@@ -23,8 +23,9 @@ struct World {
 
   World() {
     const ParameterTable params;
-    scene = load_scene(testing::source_dir() / "cases" / "verification" / "wall_earth_pressure.toml",
-                       {"sph.dx=0.1"}, params);
+    scene =
+        load_scene(testing::source_dir() / "cases" / "verification" / "wall_earth_pressure.toml",
+                   {"sph.dx=0.1"}, params);
     const auto materials = build_materials(scene);
     Bodies bodies;
     particles = build_particles(scene, materials, bodies);

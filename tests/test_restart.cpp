@@ -193,8 +193,11 @@ TEST_F(ResumeRefusal, HalfWrittenCheckpoint) {
 TEST_F(ResumeRefusal, CheckpointOfAnotherScene) {
   const fs::path out = copy_of_reference("other_scene");
   const fs::path other = testing::scratch_dir("restart/refuse_other_source");
-  ASSERT_EQ(run_sphwall("run " + (testing::source_dir() / "tests" / "scenes" / "tiny_block.toml")
-                            .string() + " -o " + other.string() + " --quiet").exit_code, 0);
+  ASSERT_EQ(run_sphwall("run " +
+                        (testing::source_dir() / "tests" / "scenes" / "tiny_block.toml").string() +
+                        " -o " + other.string() + " --quiet")
+                .exit_code,
+            0);
   fs::copy_file(other / "checkpoint.h5", out / "checkpoint.h5",
                 fs::copy_options::overwrite_existing);
   expect_refused(out, "checkpoint.h5", "another scene");

@@ -96,11 +96,11 @@ TEST(Stability, TallColumnCollapse) {
 // largest value of the last second is below that of the second second (measured 0.021 vs 0.033).
 TEST(Stability, GeostaticColumnDoesNotCreepInTenSeconds) {
   const double dx = 0.1;
-  const auto s = run_healthy(
-      "verification/geostatic_column.toml", "geostatic_10s",
-      "--set sph.dx=0.1 --set initial_stress.method=k0"
-      " --set effects=[\\\"gravity\\\",\\\"artificial_viscosity\\\"] --set time.end=10"
-      " --set time.output_interval=1.0 --set time.series_interval=0.01");
+  const auto s =
+      run_healthy("verification/geostatic_column.toml", "geostatic_10s",
+                  "--set sph.dx=0.1 --set initial_stress.method=k0"
+                  " --set effects=[\\\"gravity\\\",\\\"artificial_viscosity\\\"] --set time.end=10"
+                  " --set time.output_interval=1.0 --set time.series_interval=0.01");
   EXPECT_DOUBLE_EQ(s["simulated_time"].get<double>(), 10.0);
   EXPECT_LT(s["health"]["final_max_displacement_m"].get<double>(), 0.1 * dx);
   const double e = 5.0e6, nu = 0.3, rho = 2000.0, g = 9.81, h = 1.0;
@@ -120,10 +120,10 @@ TEST(Stability, GeostaticColumnDoesNotCreepInTenSeconds) {
 // collapse at dx = 8 mm: the run stays healthy, comes to rest and deposits as at C = 0.2.
 TEST(Stability, LargestAllowedCflNumber) {
   const std::string sets = "--set sph.dx=0.008";
-  const auto s = run_healthy("validation/column_collapse.toml", "cfl_max",
-                             sets + " --set time.cfl=0.5");
-  const auto ref = run_healthy("validation/column_collapse.toml", "cfl_ref",
-                               sets + " --set time.cfl=0.2");
+  const auto s =
+      run_healthy("validation/column_collapse.toml", "cfl_max", sets + " --set time.cfl=0.5");
+  const auto ref =
+      run_healthy("validation/column_collapse.toml", "cfl_ref", sets + " --set time.cfl=0.2");
   EXPECT_LT(s["steps"].get<double>(), 0.45 * ref["steps"].get<double>());
   const auto& v = s["validation"];
   const auto& r = ref["validation"];

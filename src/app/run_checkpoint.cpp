@@ -43,8 +43,9 @@ void write_run_checkpoint(const std::filesystem::path& path, const std::string& 
 void restore_run_checkpoint(const CheckpointData& data, const std::string& resolved_scene,
                             ParticleSet& particles, TimeLoop& loop, RunOutput& output) {
   if (data.text("scene/resolved") != resolved_scene) {
-    throw CheckpointError("was written for another scene than scene.resolved.toml beside it; "
-                          "restore the folder's scene.resolved.toml or start a new run");
+    throw CheckpointError(
+        "was written for another scene than scene.resolved.toml beside it; "
+        "restore the folder's scene.resolved.toml or start a new run");
   }
   if (data.text("effects") != effect_names(loop)) {
     throw CheckpointError("holds other effects than the scene builds");

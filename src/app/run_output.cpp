@@ -44,9 +44,10 @@ void RunOutput::frame(const ParticleSet& p, const TimeLoop& loop) {
 
 void RunOutput::record(const TimeLoop& loop) {
   const auto& s = loop.last_scan();
-  std::vector<double> row{loop.time(), static_cast<double>(loop.steps()), loop.last_dt(),
-                          scene_.has_effect("gravity") ? scene_.gravity.at(loop.time()) : 0.0,
-                          s.kinetic_energy, s.max_speed};
+  std::vector<double> row{
+      loop.time(),      static_cast<double>(loop.steps()),
+      loop.last_dt(),   scene_.has_effect("gravity") ? scene_.gravity.at(loop.time()) : 0.0,
+      s.kinetic_energy, s.max_speed};
   for (const auto& e : loop.effects()) e.effect->append_series(row);
   series_.append(std::move(row));
 }
@@ -118,8 +119,8 @@ void RunOutput::restore_state(const CheckpointData& in) {
   const auto& shape = in.array("output/series_shape", 2);
   const std::size_t cols = series_.columns().size();
   if (shape[1] != static_cast<double>(cols)) {
-    throw CheckpointError(fmt::format("its time series has {} columns where this scene writes {}",
-                                      shape[1], cols));
+    throw CheckpointError(
+        fmt::format("its time series has {} columns where this scene writes {}", shape[1], cols));
   }
   const std::size_t rows = static_cast<std::size_t>(shape[0]);
   const auto& values = in.array("output/series", rows * cols);

@@ -10,8 +10,8 @@ namespace sphwall {
 
 std::string HealthChecks::stiffness_text(const ParticleSet& p, std::size_t i) const {
   const int m = p.material_id[i];
-  return fmt::format("E = {:.3g} Pa of material '{}' (c = {:.3g} m/s)", materials_.youngs_modulus[m],
-                     materials_.names[m], p.sound_speed[i]);
+  return fmt::format("E = {:.3g} Pa of material '{}' (c = {:.3g} m/s)",
+                     materials_.youngs_modulus[m], materials_.names[m], p.sound_speed[i]);
 }
 
 void HealthChecks::after_step(const ParticleScan& scan, const StepContext& ctx,
@@ -27,17 +27,20 @@ void HealthChecks::after_step(const ParticleScan& scan, const StepContext& ctx,
                             stiffness_text(p, i), ctx.dt);
         break;
       case ScanFailure::OutsideDomain:
-        cause = "the soil ran out of the domain (enlarge domain.min / domain.max) or was flung "
-                "out by an instability (lower time.cfl)";
+        cause =
+            "the soil ran out of the domain (enlarge domain.min / domain.max) or was flung "
+            "out by an instability (lower time.cfl)";
         break;
       case ScanFailure::DensityChange:
-        cause = fmt::format("the soil was compressed or torn beyond the weakly compressible range: "
-                            "the step is too large for {} (lower time.cfl), or tension clumps "
-                            "particles (add \"artificial_stress\" to effects); the bounds are "
-                            "health.max_compression and health.max_expansion",
-                            stiffness_text(p, i));
+        cause = fmt::format(
+            "the soil was compressed or torn beyond the weakly compressible range: "
+            "the step is too large for {} (lower time.cfl), or tension clumps "
+            "particles (add \"artificial_stress\" to effects); the bounds are "
+            "health.max_compression and health.max_expansion",
+            stiffness_text(p, i));
         break;
-      case ScanFailure::None: break;
+      case ScanFailure::None:
+        break;
     }
     throw NumericalFailure(step, ctx.time, i, scan.bad_quantity, cause);
   }

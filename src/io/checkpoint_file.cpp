@@ -42,8 +42,8 @@ hid_t intermediate_groups() {
 void write_array(hid_t file, hid_t lcpl, const std::string& key, const std::vector<double>& v) {
   const hsize_t n = v.size();
   const hid_t space = H5Screate_simple(1, &n, nullptr);
-  const hid_t set = H5Dcreate2(file, key.c_str(), H5T_IEEE_F64LE, space, lcpl, H5P_DEFAULT,
-                               H5P_DEFAULT);
+  const hid_t set =
+      H5Dcreate2(file, key.c_str(), H5T_IEEE_F64LE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   if (set < 0) throw std::runtime_error("HDF5: cannot create " + key);
   if (n > 0) check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), key);
   H5Dclose(set);
@@ -88,9 +88,7 @@ class Reader {
     if (file_ >= 0) H5Fclose(file_);
   }
 
-  bool has(const std::string& key) const {
-    return H5Lexists(file_, key.c_str(), H5P_DEFAULT) > 0;
-  }
+  bool has(const std::string& key) const { return H5Lexists(file_, key.c_str(), H5P_DEFAULT) > 0; }
 
   std::string text(const std::string& key) const {
     const hid_t set = open(key);

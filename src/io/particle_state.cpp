@@ -30,20 +30,21 @@ Field vec2(const char* name, Member m, std::size_t (*count)(const ParticleSet&))
 
 template <class Member>
 Field mat2(const char* name, Member m, std::size_t (*count)(const ParticleSet&)) {
-  return {name, 4, count,
-          [m](const ParticleSet& p, std::size_t i, double* v) {
-            const Mat2& a = (p.*m)[i];
-            v[0] = a(0, 0), v[1] = a(0, 1), v[2] = a(1, 0), v[3] = a(1, 1);
-          },
-          [m](ParticleSet& p, std::size_t i, const double* v) {
-            (p.*m)[i] << v[0], v[1], v[2], v[3];
-          }};
+  return {
+      name, 4, count,
+      [m](const ParticleSet& p, std::size_t i, double* v) {
+        const Mat2& a = (p.*m)[i];
+        v[0] = a(0, 0), v[1] = a(0, 1), v[2] = a(1, 0), v[3] = a(1, 1);
+      },
+      [m](ParticleSet& p, std::size_t i, const double* v) { (p.*m)[i] << v[0], v[1], v[2], v[3]; }};
 }
 
 template <class Member>
 Field scalar(const char* name, Member m, std::size_t (*count)(const ParticleSet&)) {
   return {name, 1, count,
-          [m](const ParticleSet& p, std::size_t i, double* v) { v[0] = static_cast<double>((p.*m)[i]); },
+          [m](const ParticleSet& p, std::size_t i, double* v) {
+            v[0] = static_cast<double>((p.*m)[i]);
+          },
           [m](ParticleSet& p, std::size_t i, const double* v) {
             using T = typename std::decay_t<decltype(p.*m)>::value_type;
             (p.*m)[i] = static_cast<T>(v[0]);
