@@ -8,6 +8,7 @@
 
 #include "core/verlet_search.hpp"
 #include "integrators/time_loop.hpp"
+#include "integrators/time_loop_factory.hpp"
 #include "scene/initial_stress.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene_loader.hpp"
@@ -73,9 +74,8 @@ nlohmann::json run_solver_case(const SolverCase& c) {
   apply_initial_stress(scene, particles);
   omp_set_num_threads(c.threads);
 
-  TimeLoop loop(particles, std::move(materials), build_effects(scene, particles, bodies),
-                make_kernel(scene.kernel, scene.smoothing_length()), grid_box(scene, particles),
-                scene.cfl);
+  const auto loop_owner = make_time_loop(scene, particles, std::move(materials), bodies);
+  TimeLoop& loop = *loop_owner;
   loop.initialise();
   const double cpu_start = process_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();

@@ -6,9 +6,12 @@ set(SPHWALL_TEST_DEFINITIONS
 
 add_executable(unit_tests
   test_boundary.cpp
+  test_checkpoint_file.cpp
   test_drucker_prager.cpp
   test_kernel.cpp
+  test_memory_estimate.cpp
   test_neighbour_search.cpp
+  test_penetration_check.cpp
   test_output_files.cpp
   test_rigid_wall.cpp
   test_scene_loader.cpp
@@ -21,18 +24,61 @@ add_executable(command_tests
   test_bad_scenes.cpp
   test_effects_by_scene.cpp
   test_geostatic_column.cpp
+  test_health_checks.cpp
   test_paper_cases.cpp
   test_study.cpp
+  test_restart.cpp
   test_soil_cases.cpp
 )
 target_link_libraries(command_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)
 target_compile_definitions(command_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS})
 add_dependencies(command_tests sphwall)
 
+# Stability suite: coarse, short versions of the hard cases with every health check on.
+add_executable(stability_tests test_stability.cpp)
+target_link_libraries(stability_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)
+target_compile_definitions(stability_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS})
+add_dependencies(stability_tests sphwall)
+
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # Solver runs use one thread each so that ctest's parallel jobs do not oversubscribe the cores.
 gtest_discover_tests(command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS command
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+gtest_discover_tests(stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stability
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
 add_subdirectory(render)
 add_subdirectory(report)
+
+# Scene-loader fuzzing (label "fuzz") needs clang with libFuzzer: a separate build under
+# build/fuzz, only when a clang that links -fsanitize=fuzzer is found. A short bounded run,
+# seeded from cases/ and the bad-scene corpus.
+find_program(SPHWALL_CLANGXX NAMES clang++-14 clang++)
+if(SPHWALL_CLANGXX)
+  set(probe_dir ${CMAKE_BINARY_DIR}/fuzz-probe)
+  file(WRITE ${probe_dir}/probe.cpp
+       "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }\n")
+  execute_process(COMMAND ${SPHWALL_CLANGXX} -fsanitize=fuzzer,address probe.cpp -o probe
+                  WORKING_DIRECTORY ${probe_dir} RESULT_VARIABLE probe_result OUTPUT_QUIET
+                  ERROR_QUIET)
+  if(NOT probe_result EQUAL 0)
+    message(STATUS "fuzz: ${SPHWALL_CLANGXX} cannot link libFuzzer (libclang-rt-14-dev missing?); no fuzz test")
+    unset(SPHWALL_CLANGXX CACHE)
+  endif()
+endif()
+if(SPHWALL_CLANGXX)
+  include(ExternalProject)
+  ExternalProject_Add(scene_loader_fuzz
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${CMAKE_BINARY_DIR}/fuzz
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${SPHWALL_CLANGXX} -DCMAKE_BUILD_TYPE=Release
+               -DSPHWALL_SOURCE_DIR=${CMAKE_SOURCE_DIR}
+    BUILD_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> --parallel 1
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND "")
+  set(fuzz_dir ${CMAKE_BINARY_DIR}/fuzz)
+  add_test(NAME fuzz.scene_loader
+    COMMAND sh -c "mkdir -p corpus && exec ./scene_loader_fuzz -max_total_time=20 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene.dict -rss_limit_mb=1024 -print_final_stats=1 corpus ${CMAKE_SOURCE_DIR}/cases ${CMAKE_SOURCE_DIR}/tests/bad_scenes ${CMAKE_SOURCE_DIR}/tests/scenes"
+    WORKING_DIRECTORY ${fuzz_dir})
+  set_tests_properties(fuzz.scene_loader PROPERTIES LABELS fuzz TIMEOUT 120)
+endif()

@@ -19,6 +19,8 @@ class RunSummary {
  public:
   RunSummary(const Scene& scene, const ParticleSet& particles, const Bodies& bodies);
   void set_failure(const std::string& message);
+  void set_interrupted(int signal);
+  void set_resumed(std::size_t step, double time);
   // loop_seconds: the step loop as the run timed it; run_timers: the run's own work inside it.
   void set_timing(const TimeLoop& loop, const std::vector<PhaseTimer>& run_timers,
                   double loop_seconds, double wall_seconds, int threads);

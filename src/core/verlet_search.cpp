@@ -20,6 +20,22 @@ bool VerletNeighbourSearch::needs_rebuild(const ParticleSet& p) const {
   return soil_travel_ + std::max(soil_travel_, std::sqrt(d2)) > skin_;
 }
 
+VerletNeighbourSearch::State VerletNeighbourSearch::state() const {
+  return {inner_.offsets,       boundary_.offsets, inner_.partners, boundary_.partners,
+          boundary_at_rebuild_, soil_travel_,      built_,          rebuilds_};
+}
+
+void VerletNeighbourSearch::restore(const State& s) {
+  inner_.offsets = s.inner_offsets;
+  boundary_.offsets = s.boundary_offsets;
+  inner_.partners = s.inner_partners;
+  boundary_.partners = s.boundary_partners;
+  boundary_at_rebuild_ = s.boundary_at_rebuild;
+  soil_travel_ = s.soil_travel;
+  built_ = s.built;
+  rebuilds_ = s.rebuilds;
+}
+
 std::vector<int> VerletNeighbourSearch::rebuild(ParticleSet& p) {
   const std::size_t soil = p.soil_count();
   grid_.build(p.position);

@@ -35,6 +35,19 @@ class VerletNeighbourSearch {
   // Neighbour lists (pairs within the support, with W and ∇W) from the candidates.
   void refresh(const ParticleSet& p, const Kernel& kernel, NeighbourLists& out) const;
 
+  // Everything the search carries from one rebuild to the next, for checkpoints: a run resumed
+  // with it refreshes the same candidates in the same order as one never interrupted.
+  struct State {
+    std::vector<std::size_t> inner_offsets, boundary_offsets;
+    std::vector<int> inner_partners, boundary_partners;
+    std::vector<Vec2> boundary_at_rebuild;
+    double soil_travel = 0.0;
+    bool built = false;
+    std::size_t rebuilds = 0;
+  };
+  State state() const;
+  void restore(const State& state);
+
   double skin() const { return skin_; }
   std::size_t rebuilds() const { return rebuilds_; }
   std::size_t memory_bytes() const;

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "core/parallel.hpp"
-#include "integrators/numerical_failure.hpp"
 
 namespace sphwall {
 
@@ -20,13 +19,16 @@ constexpr double kNeighbourSkinOverH = 0.3;
 
 TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
                    std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel,
-                   const Box& grid_box, double cfl)
+                   const Box& grid_box, double cfl, ScanLimits scan_limits,
+                   HealthChecks health)
     : particles_(particles),
       materials_(std::move(materials)),
       effects_(std::move(effects)),
       kernel_(std::move(kernel)),
       search_(grid_box, kernel_->support_radius(), kNeighbourSkinOverH * kernel_->smoothing_length()),
-      cfl_(cfl) {
+      cfl_(cfl),
+      scan_limits_(std::move(scan_limits)),
+      health_(std::move(health)) {
   for (const auto& e : effects_) {
     timers_.push_back({std::string(e.effect->name()), e.reason});
     neighbours_.with_kernel_values = neighbours_.with_kernel_values || e.effect->reads_kernel_values();
@@ -37,6 +39,8 @@ TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>
   timers_.push_back({"stress_update", "core"});
   integration_timer_ = timers_.size();
   timers_.push_back({"integration", "core"});
+  health_timer_ = timers_.size();
+  timers_.push_back({"health_checks", "core"});
 }
 
 StepContext TimeLoop::context(double dt) {
@@ -83,7 +87,18 @@ void TimeLoop::initialise() {
   run_phase(Phase::Prepare, ctx);
   compute_forces(ctx);
   ScopedTimer timer(timers_[integration_timer_]);
-  scan_ = scan_particles(particles_);
+  scan_ = scan_particles(particles_, &scan_limits_);
+  reference_dt_ = stable_time_step(scan_, kernel_->smoothing_length(), cfl_);
+}
+
+void TimeLoop::resume(const State& state, const VerletNeighbourSearch::State& search) {
+  time_ = state.time;
+  steps_ = state.steps;
+  last_dt_ = state.last_dt;
+  reference_dt_ = state.reference_dt;
+  search_.restore(search);
+  neighbour_search();
+  scan_ = scan_particles(particles_, &scan_limits_);
 }
 
 void TimeLoop::update_stress_and_density(double dt) {
@@ -133,16 +148,13 @@ void TimeLoop::step(double max_dt) {
   run_phase(Phase::Kick, ctx);
   {
     ScopedTimer timer(timers_[integration_timer_]);
-    scan_ = scan_particles(p);
+    scan_ = scan_particles(p, &scan_limits_);
   }
   ++steps_;
   last_dt_ = dt;
-  if (scan_.bad_particle) {
-    throw NumericalFailure(steps_, time_, static_cast<std::size_t>(p.soil_id[*scan_.bad_particle]), "non-finite " + scan_.bad_quantity,
-                           fmt::format("time step too large for the stiffness (c = {:.3g} m/s, "
-                                       "dt = {:.3g} s): lower time.cfl",
-                                       scan_.max_sound_speed, dt));
-  }
+  ScopedTimer timer(timers_[health_timer_]);
+  health_.after_step(scan_, ctx, effects_, steps_, stable_time_step(scan_, h, cfl_),
+                     reference_dt_);
 }
 
 std::size_t TimeLoop::memory_bytes() const {

@@ -19,6 +19,7 @@
 #include "core/particles.hpp"
 #include "core/verlet_search.hpp"
 #include "integrators/phase_timer.hpp"
+#include "integrators/health_checks.hpp"
 #include "integrators/step_size.hpp"
 #include "materials/material.hpp"
 #include "physics/effect_registry.hpp"
@@ -29,12 +30,26 @@ class TimeLoop {
  public:
   TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
            std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel, const Box& grid_box,
-           double cfl);
+           double cfl, ScanLimits scan_limits, HealthChecks health);
 
   // Neighbours and accelerations of the initial state.
   void initialise();
-  // One step, at most `max_dt` long. Throws NumericalFailure.
+  // One step, at most `max_dt` long. Throws NumericalFailure (health_checks.hpp).
   void step(double max_dt);
+
+  // What the loop itself carries from step to step (besides particles and effects).
+  struct State {
+    double time = 0.0;
+    std::size_t steps = 0;
+    double last_dt = 0.0;
+    double reference_dt = 0.0;  // stable Δt of the initial state, for the collapse check
+  };
+  State state() const { return {time_, steps_, last_dt_, reference_dt_}; }
+  // Continues from a checkpoint: particles (accelerations included) and effect states must
+  // already hold what the step ended with, `search` the neighbour candidates it had. Refreshes
+  // the neighbours and the scan from them and computes no force, so the next step is the one
+  // an uninterrupted run would take, summing every pair in the same order.
+  void resume(const State& state, const VerletNeighbourSearch::State& search);
 
   double time() const { return time_; }
   std::size_t steps() const { return steps_; }
@@ -46,6 +61,7 @@ class TimeLoop {
   // Bytes held by the particle arrays, neighbour lists and search structures.
   std::size_t memory_bytes() const;
   const std::vector<ActiveEffect>& effects() const { return effects_; }
+  std::vector<ActiveEffect>& effects() { return effects_; }
   // Effect timers plus the solver's own phases (neighbour search, stress update, integration).
   const std::vector<PhaseTimer>& timers() const { return timers_; }
 
@@ -64,13 +80,16 @@ class TimeLoop {
   NeighbourLists neighbours_;
   std::vector<Vec2> boundary_pair_velocity_;
   double cfl_;
+  ScanLimits scan_limits_;
+  HealthChecks health_;
 
   double time_ = 0.0;
+  double reference_dt_ = 0.0;
   double last_dt_ = 0.0;
   std::size_t steps_ = 0;
   ParticleScan scan_;
   std::vector<PhaseTimer> timers_;  // effects first, in effects_ order, then the solver's own
-  std::size_t neighbour_timer_, stress_timer_, integration_timer_;
+  std::size_t neighbour_timer_, stress_timer_, integration_timer_, health_timer_;
 };
 
 }  // namespace sphwall

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scene/geometry.hpp"
+#include "scene/memory_estimate.hpp"
 #include "scene/overrides.hpp"
 #include "scene/validate.hpp"
 
@@ -46,7 +47,8 @@ struct SceneBuilder {
     s.description = text("description");
     s.domain = {point(node("domain.min")), point(node("domain.max"))};
     if (!(s.domain.max.x() > s.domain.min.x() && s.domain.max.y() > s.domain.min.y())) {
-      fail(node("domain.max"), "domain.max must lie above and right of domain.min");
+      fail(node("domain.max"), "domain.max must lie above and right of domain.min; give min the "
+                               "lower-left and max the upper-right corner");
     }
     s.dx = real("sph.dx");
     s.h_over_dx = real("sph.h_over_dx");
@@ -55,6 +57,11 @@ struct SceneBuilder {
     s.output_interval = real("time.output_interval");
     s.series_interval = real("time.series_interval");
     s.cfl = real("time.cfl");
+    s.checkpoint_interval = real("time.checkpoint_interval");
+    s.max_compression = real("health.max_compression");
+    s.max_expansion = real("health.max_expansion");
+    s.min_dt_fraction = real("health.min_dt_fraction");
+    s.max_penetration_over_dx = real("health.max_penetration_over_dx");
     for (const auto& e : *node("effects").as_array()) {
       const auto name = e.value<std::string>().value();
       if (name != "none") s.effects.push_back(name);
@@ -241,8 +248,11 @@ struct SceneBuilder {
     bool found = false;
     for (const auto& r : s.regions) found = found || r.name == s.validation_region;
     if (!found) {
-      fail(node("validation.region"),
-           fmt::format("validation '{}' needs `region` to name one of the [regions.NAME] tables",
+      // An omitted region has no place in the file: point at the kind that needs it.
+      const auto& region = node("validation.region");
+      fail(region.source().begin.line > 0 ? region : node("validation.kind"),
+           fmt::format("validation '{}' needs `region` to name one of the [regions.NAME] tables; "
+                       "add region = \"NAME\" under [validation]",
                        s.validation_kind));
     }
   }
@@ -258,6 +268,11 @@ Scene load_table(toml::table root, const std::string& name, const std::vector<st
   SceneBuilder builder{root, name, errors};
   Scene scene = builder.build();
   if (!errors.empty()) throw SceneError(errors);
+  // Before any particle is allocated.
+  if (auto e = check_memory(scene, location_of(*root.at_path("sph.dx").node(), name),
+                            available_memory_bytes())) {
+    throw SceneError({*e});
+  }
   scene.source = name;
   scene.resolved = std::move(root);
   return scene;

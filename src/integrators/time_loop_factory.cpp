@@ -1,0 +1,26 @@
+#include "integrators/time_loop_factory.hpp"
+
+#include "core/kernel.hpp"
+#include "physics/effect_registry.hpp"
+
+namespace sphwall {
+
+std::unique_ptr<TimeLoop> make_time_loop(const Scene& scene, ParticleSet& particles,
+                                         std::vector<std::unique_ptr<Material>> materials,
+                                         const Bodies& bodies) {
+  ScanLimits limits{scene.domain, {}, scene.max_compression, scene.max_expansion};
+  MaterialNames names;
+  for (const auto& m : scene.materials) {
+    limits.reference_density.push_back(m.density);
+    names.names.push_back(m.name);
+    names.youngs_modulus.push_back(m.youngs_modulus);
+  }
+  HealthLimits health{scene.min_dt_fraction, scene.max_penetration_over_dx * scene.dx};
+  auto effects = build_effects(scene, particles, bodies);
+  const Box box = grid_box(scene, particles);
+  return std::make_unique<TimeLoop>(particles, std::move(materials), std::move(effects),
+                                    make_kernel(scene.kernel, scene.smoothing_length()), box,
+                                    scene.cfl, limits, HealthChecks(health, names, scene.cfl));
+}
+
+}  // namespace sphwall

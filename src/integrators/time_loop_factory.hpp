@@ -1,0 +1,19 @@
+// The time loop of a scene: its effects, kernel, neighbour grid and health checks, as the
+// scene's parameters set them. One place for `sphwall run`, resuming and the benchmarks.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "integrators/time_loop.hpp"
+#include "scene/particle_builder.hpp"
+#include "scene/scene.hpp"
+
+namespace sphwall {
+
+// Takes the materials; `particles` and `bodies` must outlive the loop.
+std::unique_ptr<TimeLoop> make_time_loop(const Scene& scene, ParticleSet& particles,
+                                         std::vector<std::unique_ptr<Material>> materials,
+                                         const Bodies& bodies);
+
+}  // namespace sphwall
