@@ -16,30 +16,25 @@ using testing::run_sphwall;
 
 // A small run with a wall, design checks and validation figures (about 3 s): the earth-pressure
 // case coarsened, with an overturning minimum this wall misses so that one check fails.
+// ctest runs each test in its own process, possibly side by side: each makes its own run.
 class CaseReport : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    folder_ = testing::scratch_dir("report/case");
+  void SetUp() override {
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    folder_ = testing::scratch_dir("report/case_" + test);
     const fs::path scene = testing::source_dir() / "cases" / "verification" / "wall_earth_pressure.toml";
-    run_ = run_sphwall("run " + scene.string() + " -o " + folder_.string() +
-                                    " --quiet --report --set sph.dx=0.1 --set time.end=0.5"
-                                    " --set design.overturning_minimum=99");
-    if (run_.exit_code != 0) return;
+    const auto run = run_sphwall("run " + scene.string() + " -o " + folder_.string() +
+                                 " --quiet --report --set sph.dx=0.1 --set time.end=0.5"
+                                 " --set design.overturning_minimum=99");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
     html_ = testing::read_text(folder_ / "report.html");
     summary_ = nlohmann::json::parse(testing::read_text(folder_ / "summary.json"));
   }
-  // A failed run fails every test (a failure in SetUpTestSuite would only skip them).
-  void SetUp() override { ASSERT_EQ(run_.exit_code, 0) << run_.output; }
 
-  static testing::CommandResult run_;
-  static fs::path folder_;
-  static std::string html_;
-  static nlohmann::json summary_;
+  fs::path folder_;
+  std::string html_;
+  nlohmann::json summary_;
 };
-testing::CommandResult CaseReport::run_;
-fs::path CaseReport::folder_;
-std::string CaseReport::html_;
-nlohmann::json CaseReport::summary_;
 
 TEST_F(CaseReport, EveryNumberInItsTablesEqualsTheRunsFiles) {
   const auto cells = testing::report_cells(html_);
