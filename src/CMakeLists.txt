@@ -52,7 +52,10 @@ add_library(sphwall_solver STATIC
 )
 target_include_directories(sphwall_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sphwall_solver SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_compile_options(sphwall_solver PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
+target_compile_options(sphwall_solver PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS}
+  # sqrt and friends as single instructions: the solver never reads errno, and IEEE results
+  # are the same (this is not -ffast-math: no reassociation, NaN and infinity kept).
+  -fno-math-errno)
 target_link_libraries(sphwall_solver PUBLIC
   Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
   OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES}
