@@ -79,6 +79,10 @@ int sweep_command(const SweepOptions& o) {
     if (variant_finished(o.output / variants[i].name, resolved[i])) {
       if (!o.quiet) fmt::print("sweep: {} already finished, skipped\n", variants[i].name);
     } else {
+      variants[i].resume = variant_resumable(o.output / variants[i].name, resolved[i]);
+      if (variants[i].resume && !o.quiet) {
+        fmt::print("sweep: {} stopped part-way, resumed from its checkpoint\n", variants[i].name);
+      }
       pending.push_back(&variants[i]);
     }
   }

@@ -35,19 +35,37 @@ nlohmann::json sweep_manifest(const SweepSpec& spec, const std::vector<Variant>&
   return m;
 }
 
-bool variant_finished(const std::filesystem::path& folder, const std::string& resolved_text) {
-  std::ifstream summary_in(folder / "summary.json");
-  if (!summary_in) return false;
+namespace {
+
+// "completed", "interrupted", "numerical_failure"; "" when there is no readable summary (a run
+// killed before it wrote one).
+std::string run_status(const std::filesystem::path& folder) {
+  std::ifstream in(folder / "summary.json");
+  if (!in) return "";
   try {
-    const auto summary = nlohmann::json::parse(summary_in);
-    if (summary.value("status", std::string()) != "completed") return false;
+    return nlohmann::json::parse(in).value("status", std::string());
   } catch (const nlohmann::json::exception&) {
-    return false;
+    return "";
   }
-  std::ifstream resolved_in(folder / "scene.resolved.toml");
+}
+
+bool same_scene(const std::filesystem::path& folder, const std::string& resolved_text) {
+  std::ifstream in(folder / "scene.resolved.toml");
   std::stringstream text;
-  text << resolved_in.rdbuf();
-  return resolved_in && text.str() == resolved_text;
+  text << in.rdbuf();
+  return in && text.str() == resolved_text;
+}
+
+}  // namespace
+
+bool variant_finished(const std::filesystem::path& folder, const std::string& resolved_text) {
+  return run_status(folder) == "completed" && same_scene(folder, resolved_text);
+}
+
+bool variant_resumable(const std::filesystem::path& folder, const std::string& resolved_text) {
+  const std::string status = run_status(folder);
+  return (status.empty() || status == "interrupted") &&
+         std::filesystem::exists(folder / "checkpoint.h5") && same_scene(folder, resolved_text);
 }
 
 }  // namespace sphwall

@@ -18,4 +18,9 @@ nlohmann::json sweep_manifest(const SweepSpec& spec, const std::vector<Variant>&
 bool variant_finished(const std::filesystem::path& variant_folder,
                       const std::string& resolved_scene_text);
 
+// A variant stopped part-way (interrupted, killed) whose scene.resolved.toml is the one this
+// sweep would run now and whose folder holds a checkpoint: it can be resumed.
+bool variant_resumable(const std::filesystem::path& variant_folder,
+                       const std::string& resolved_scene_text);
+
 }  // namespace sphwall

@@ -13,18 +13,19 @@ std::filesystem::path own_executable() {
 
 std::vector<std::string> variant_arguments(const Variant& variant,
                                            const std::filesystem::path& sweep_folder, int threads) {
-  std::vector<std::string> args{own_executable().string(),
-                                "run",
-                                variant.scene.string(),
-                                "-o",
-                                std::filesystem::absolute(sweep_folder / variant.name).string(),
-                                "--overwrite",
-                                "--quiet",
-                                "--report"};
+  const std::string folder = std::filesystem::absolute(sweep_folder / variant.name).string();
+  std::vector<std::string> args{own_executable().string(), "run"};
+  if (variant.resume) {
+    args.insert(args.end(), {"--resume", folder});
+  } else {
+    args.insert(args.end(), {variant.scene.string(), "-o", folder, "--overwrite"});
+  }
+  args.insert(args.end(), {"--quiet", "--report"});
   if (threads > 0) {
     args.push_back("--threads");
     args.push_back(std::to_string(threads));
   }
+  if (variant.resume) return args;  // the run's own scene.resolved.toml holds its overrides
   for (const auto& o : variant.overrides) {
     args.push_back("--set");
     args.push_back(o);

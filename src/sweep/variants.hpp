@@ -14,6 +14,9 @@ struct Variant {
   std::filesystem::path scene;         // absolute
   std::vector<std::string> overrides;  // "key=value", as `sphwall run --set` takes them
   std::vector<const SweepValue*> values;  // one per dimension, into the spec
+  // Its folder holds an unfinished run of this very scene with a checkpoint: continue it
+  // (`sphwall run --resume`) instead of starting again.
+  bool resume = false;
 };
 
 // Product: every combination, the last dimension varying fastest. Zip: the i-th values

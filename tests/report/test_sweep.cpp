@@ -98,6 +98,26 @@ TEST(Sweep, ProductOfSceneFilesAndAValueRunsEveryCombination) {
   EXPECT_EQ(manifest["variants"][1]["values"][1], 0.01);
 }
 
+TEST(Sweep, AVariantKilledPartWayIsResumedFromItsCheckpoint) {
+  const fs::path dir = testing::scratch_dir("sweep/resume");
+  const fs::path sweep = write_sweep(dir, "[1.0e6, 2.0e6]");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_sphwall("sweep " + sweep.string() + " -o " + out.string() + " --threads 1").exit_code, 0);
+  // As a run killed before it could write its summary: the checkpoint is all it left.
+  const fs::path killed = out / "youngs_modulus_2000000.0";
+  fs::remove(killed / "summary.json");
+  ASSERT_TRUE(fs::exists(killed / "checkpoint.h5"));
+  const auto again = run_sphwall("sweep " + sweep.string() + " -o " + out.string() + " --threads 1");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(count(again.output, "already finished, skipped"), 1u) << again.output;
+  EXPECT_EQ(count(again.output, "youngs_modulus_2000000.0 stopped part-way, resumed"), 1u)
+      << again.output;
+  const auto s = nlohmann::json::parse(testing::read_text(killed / "summary.json"));
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_TRUE(s.contains("resumed_from")) << s.dump(2);
+  EXPECT_TRUE(fs::exists(killed / "report.html"));
+}
+
 TEST(Sweep, AChangedBaseSceneRunsAgain) {
   const fs::path dir = testing::scratch_dir("sweep/changed_base");
   const fs::path sweep = write_sweep(dir, "[1.0e6]");
