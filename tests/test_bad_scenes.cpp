@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "corpus_files.hpp"
 #include "run_command.hpp"
 
 namespace sphwall {
@@ -15,22 +16,10 @@ namespace fs = std::filesystem;
 using testing::run_sphwall;
 
 std::vector<std::string> bad_scene_names() {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(testing::source_dir() / "tests" / "bad_scenes")) {
-    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
+  return testing::corpus_names(testing::source_dir() / "tests" / "bad_scenes");
 }
 
-std::string header_value(const fs::path& file, const std::string& tag) {
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(tag, 0) == 0) return line.substr(tag.size());
-  }
-  return {};
-}
+using testing::header_value;
 
 class BadScene : public ::testing::TestWithParam<std::string> {};
 

@@ -1,5 +1,7 @@
 #include "browser_check.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -131,6 +133,14 @@ BrowserResult load_in_chromium(const fs::path& report, const fs::path& screensho
   result.ran = fs::exists(screenshot);
   if (!result.ran) result.failure = "no screenshot was written";
   return result;
+}
+
+void expect_clean_load(const BrowserResult& result, const fs::path& folder) {
+  ASSERT_TRUE(result.ran) << result.failure;
+  for (const auto& e : result.errors) ADD_FAILURE() << e;
+  for (const auto& c : result.console) ADD_FAILURE() << "console: " << c;
+  for (const auto& b : result.broken_images) ADD_FAILURE() << "image did not load: " << b;
+  for (const auto& l : result.links) EXPECT_TRUE(fs::exists(folder / l)) << "link: " << l;
 }
 
 }  // namespace sphwall::testing

@@ -24,4 +24,8 @@ struct BrowserResult {
 BrowserResult load_in_chromium(const std::filesystem::path& report,
                                const std::filesystem::path& screenshot);
 
+// Fails the current test for a load that did not run, and for every error, console line,
+// undecoded image and link that does not resolve inside `folder`.
+void expect_clean_load(const BrowserResult& result, const std::filesystem::path& folder);
+
 }  // namespace sphwall::testing

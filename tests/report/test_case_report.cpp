@@ -99,12 +99,8 @@ TEST_F(CaseReport, EveryImageAndLinkResolvesInsideTheFolder) {
 TEST_F(CaseReport, OpensInHeadlessChromiumWithoutErrors) {
   const fs::path shot = fs::path(SPHWALL_TEST_OUTPUT_DIR) / "screenshots" / "case_report.png";
   const auto browser = testing::load_in_chromium(folder_ / "report.html", shot);
-  ASSERT_TRUE(browser.ran) << browser.failure;
-  for (const auto& e : browser.errors) ADD_FAILURE() << e;
-  for (const auto& c : browser.console) ADD_FAILURE() << "console: " << c;
-  for (const auto& b : browser.broken_images) ADD_FAILURE() << "image did not load: " << b;
+  testing::expect_clean_load(browser, folder_);
   EXPECT_GE(browser.images, 6);  // the key panel and the plots
-  for (const auto& l : browser.links) EXPECT_TRUE(fs::exists(folder_ / l)) << l;
   EXPECT_GT(fs::file_size(shot), 50'000u) << "screenshot: " << shot;
   std::cout << "screenshot: " << shot.string() << "\n";
 }

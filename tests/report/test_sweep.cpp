@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "browser_check.hpp"
+#include "corpus_files.hpp"
 #include "report_checks.hpp"
 #include "run_command.hpp"
 
@@ -145,10 +146,7 @@ TEST(Sweep, ReportNumbersEqualTheVariantsFilesAndItOpensInChromium) {
 
   const fs::path shot = fs::path(SPHWALL_TEST_OUTPUT_DIR) / "screenshots" / "sweep_report.png";
   const auto browser = testing::load_in_chromium(out / "report.html", shot);
-  ASSERT_TRUE(browser.ran) << browser.failure;
-  for (const auto& e : browser.errors) ADD_FAILURE() << e;
-  for (const auto& c : browser.console) ADD_FAILURE() << "console: " << c;
-  for (const auto& b : browser.broken_images) ADD_FAILURE() << "image did not load: " << b;
+  testing::expect_clean_load(browser, out);
   EXPECT_GE(browser.images, 1);
 }
 
@@ -182,21 +180,10 @@ TEST(Sweep, EmitsSlurmArrayAndParallelJobListsWithoutRunning) {
 
 // tests/bad_sweeps: one mistake per file, with "# expect:" and "# at: line:column" headers.
 std::vector<std::string> bad_sweep_names() {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(testing::source_dir() / "tests" / "bad_sweeps")) {
-    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
+  return testing::corpus_names(testing::source_dir() / "tests" / "bad_sweeps");
 }
 
-std::string header_value(const fs::path& file, const std::string& tag) {
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind(tag, 0) == 0) return line.substr(tag.size());
-  }
-  return {};
-}
+using testing::header_value;
 
 class BadSweep : public ::testing::TestWithParam<std::string> {};
 
