@@ -230,8 +230,8 @@ std::string outcome_sentence(const nlohmann::json& summary, const std::string& g
       text += fmt::format("With {}, the wall stayed: it moved at most {} and tilted at most {}.",
                           gravity_text, millimetres(*moved), degrees(*tilt));
     } else {
-      text += fmt::format("With {}, the wall {}{}{} (final {} and {}).", gravity_text,
-                          slid ? "slid " + millimetres(*moved) : std::string(),
+      text += fmt::format("With {}, the wall {}{}{}; it ends {} from where it stood, tilted {}.",
+                          gravity_text, slid ? "slid " + millimetres(*moved) : std::string(),
                           slid && tilted ? " and " : "",
                           tilted ? "tilted " + degrees(*tilt) : std::string(),
                           millimetres(final_x), degrees(final_tilt));
@@ -247,12 +247,14 @@ std::string outcome_sentence(const nlohmann::json& summary, const std::string& g
       text += fmt::format(" The limit-equilibrium checks give F_s = {} and F_t = {}.",
                           verdict(*fs, "sliding_minimum"), verdict(*ft, "overturning_minimum"));
     }
+    const std::string note = text_at(summary, "paper_comparison.note");
+    const std::string caveat = note.empty() ? "" : " (" + note + ")";
     if (const auto paper = number_at(summary, "paper_comparison.paper_displacement_mm")) {
-      text += fmt::format(" The paper reports a final displacement of {} mm.",
-                          format_significant(*paper, 3));
+      text += fmt::format(" The paper reports a final displacement of {} mm{}.",
+                          format_significant(*paper, 3), caveat);
     }
     if (const auto paper = number_at(summary, "paper_comparison.paper_tilt_deg")) {
-      text += fmt::format(" The paper reports a tilt of {}.", degrees(*paper));
+      text += fmt::format(" The paper reports a tilt of {}{}.", degrees(*paper), caveat);
     }
     return text;
   }
