@@ -39,7 +39,9 @@ void style_axis(vtkAxis* axis, const std::string& title, int font_size) {
 
 // About six round ticks (1, 2 or 5 × 10^k apart) over `values`, the axis ending on ticks. A
 // flat series (gravity held at 1 g) gets a range opened around its value.
-void set_round_ticks(vtkAxis* axis, const std::vector<double>& values) {
+// With `margin`, an axis whose data reach an end tick gets one more tick there, so that markers
+// on the first and last points are not cut in half by the frame.
+void set_round_ticks(vtkAxis* axis, const std::vector<double>& values, bool margin = false) {
   if (values.empty()) return;
   auto [low, high] = std::minmax_element(values.begin(), values.end());
   double lo = *low, hi = *high;
@@ -52,6 +54,8 @@ void set_round_ticks(vtkAxis* axis, const std::vector<double>& values) {
   const double step = round_step((hi - lo) / kTicks);
   lo = step * std::floor(lo / step + 1e-9);
   hi = step * std::ceil(hi / step - 1e-9);
+  if (margin && *low - lo < 0.25 * step) lo -= step;
+  if (margin && hi - *high < 0.25 * step) hi += step;
   vtkNew<vtkDoubleArray> ticks;
   for (double t = lo; t <= hi + 0.5 * step; t += step) {
     ticks->InsertNextValue(std::abs(t) < 1e-9 * step ? 0.0 : t);  // no "-0"
@@ -156,8 +160,8 @@ void ChartPlotter::plot(const LineChart& chart, const std::filesystem::path& png
       points->SetMarkerSize(3.0f * kLineWidth);
     }
   } else {
-    set_round_ticks(xy->GetAxis(vtkAxis::BOTTOM), all_x);
-    set_round_ticks(xy->GetAxis(vtkAxis::LEFT), all_y);
+    set_round_ticks(xy->GetAxis(vtkAxis::BOTTOM), all_x, chart.point_markers);
+    set_round_ticks(xy->GetAxis(vtkAxis::LEFT), all_y, chart.point_markers);
   }
 
   // One chart at a time on the scene: the previous plot's chart goes.
