@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/kernel.hpp"
-#include "core/neighbour_grid.hpp"
+#include "core/verlet_search.hpp"
 #include "physics/effect_registry.hpp"
 #include "run_command.hpp"
 #include "scene/particle_builder.hpp"
@@ -18,6 +18,7 @@ struct World {
   ParticleSet particles;
   std::vector<ActiveEffect> effects;
   std::unique_ptr<Kernel> kernel;
+  std::unique_ptr<VerletNeighbourSearch> search;
   NeighbourLists neighbours;
   std::vector<Vec2> pair_velocity;
 
@@ -31,12 +32,15 @@ struct World {
     particles = build_particles(scene, materials, bodies);
     effects = build_effects(scene, particles, bodies);
     kernel = make_kernel(scene.kernel, scene.smoothing_length());
+    // Built (and the soil sorted by cell) once, before a test picks a particle by its slot.
+    search = std::make_unique<VerletNeighbourSearch>(grid_box(scene, particles),
+                                                     kernel->support_radius(),
+                                                     0.3 * kernel->smoothing_length());
+    search->rebuild(particles);
   }
 
   std::optional<HealthViolation> check(const std::string& effect) {
-    CellGrid grid(grid_box(scene, particles), kernel->support_radius());
-    grid.build(particles.position);
-    build_neighbour_lists(particles.position, particles.soil_count(), grid, *kernel, neighbours);
+    search->refresh(particles, *kernel, neighbours);
     StepContext ctx{particles, neighbours, *kernel, pair_velocity, 0.0, 1e-4};
     const HealthLimits limits{1e-3, 0.5 * scene.dx};
     for (const auto& e : effects) {

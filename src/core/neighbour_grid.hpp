@@ -1,6 +1,6 @@
-// Cell-linked-list neighbour search (cells of edge = kernel support) and the per-particle
-// neighbour lists that the effects read. Lists hold kernel values and gradients so that every
-// effect of a step shares one kernel evaluation per pair.
+// The cell grid (cells of edge = kernel support) the Verlet search finds candidates with, and
+// the per-particle neighbour lists that the effects read. Lists hold kernel gradients (and,
+// when asked, values) so that every effect of a step shares one kernel evaluation per pair.
 #pragma once
 
 #include <cstdint>
@@ -114,9 +114,5 @@ struct NeighbourLists {
   bool with_kernel_values = false;  // also fill NeighbourRows::values_ (W_ij)
   std::size_t memory_bytes() const { return inner.memory_bytes() + boundary.memory_bytes(); }
 };
-
-// Builds both lists for particles [0, soil_count) against all particles within the support.
-void build_neighbour_lists(const std::vector<Vec2>& positions, std::size_t soil_count,
-                           const CellGrid& grid, const Kernel& kernel, NeighbourLists& out);
 
 }  // namespace sphwall
