@@ -3,11 +3,15 @@
 // ("# at: line:column").
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "run_command.hpp"
 
 namespace sphwall::testing {
 
@@ -28,6 +32,24 @@ inline std::string header_value(const std::filesystem::path& file, const std::st
     if (line.rfind(tag, 0) == 0) return line.substr(tag.size());
   }
   return {};
+}
+
+// Runs `sphwall COMMAND FILE -o OUT` on one corpus file and expects it refused: exit code 2,
+// the header's message at the header's file:line:column, and no OUT left behind.
+inline void expect_refused_as_its_header_says(const std::string& command,
+                                              const std::filesystem::path& file,
+                                              const std::filesystem::path& out) {
+  const std::string expect = header_value(file, "# expect: ");
+  const std::string at = header_value(file, "# at: ");
+  ASSERT_FALSE(expect.empty()) << "missing '# expect:' line in " << file;
+  ASSERT_FALSE(at.empty()) << "missing '# at:' line in " << file;
+  const auto result = run_sphwall(command + " " + file.string() + " -o " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(expect), std::string::npos) << result.output;
+  const std::string location = file.string() + ":" + at + ": error: ";
+  EXPECT_NE(result.output.find(location), std::string::npos)
+      << "expected a line starting '" << location << "' in:\n" << result.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "refused input must leave no output folder";
 }
 
 }  // namespace sphwall::testing

@@ -19,25 +19,12 @@ std::vector<std::string> bad_scene_names() {
   return testing::corpus_names(testing::source_dir() / "tests" / "bad_scenes");
 }
 
-using testing::header_value;
-
 class BadScene : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BadScene, RefusedWithLocationAndNothingWritten) {
-  const fs::path scene = testing::source_dir() / "tests" / "bad_scenes" / (GetParam() + ".toml");
-  const std::string expect = header_value(scene, "# expect: ");
-  const std::string at = header_value(scene, "# at: ");
-  ASSERT_FALSE(expect.empty()) << "missing '# expect:' line";
-  ASSERT_FALSE(at.empty()) << "missing '# at:' line";
-  const fs::path out = testing::scratch_dir("bad_scenes/" + GetParam());
-
-  const auto result = run_sphwall("run " + scene.string() + " -o " + out.string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find(expect), std::string::npos) << result.output;
-  const std::string location = scene.string() + ":" + at + ": error: ";
-  EXPECT_NE(result.output.find(location), std::string::npos)
-      << "expected a line starting '" << location << "' in:\n" << result.output;
-  EXPECT_FALSE(fs::exists(out)) << "a refused scene must leave no output folder";
+  testing::expect_refused_as_its_header_says(
+      "run", testing::source_dir() / "tests" / "bad_scenes" / (GetParam() + ".toml"),
+      testing::scratch_dir("bad_scenes/" + GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, ::testing::ValuesIn(bad_scene_names()));

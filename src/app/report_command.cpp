@@ -53,13 +53,19 @@ int study_report_command(const fs::path& folder) {
     return kBadInput;
   }
   fs::path finest;
+  double finest_dx = 0.0;
   for (const auto& variant : study.value("variants", nlohmann::json::array())) {
     for (const auto& run : variant.value("runs", nlohmann::json::array())) {
       const fs::path run_folder = folder / run.value("run_folder", std::string());
       if (!fs::exists(run_folder / "summary.json")) continue;
       const int code = case_report_command(run_folder, true);
       if (code != kOk) return code;
-      if (finest.empty() || variant.value("name", std::string()) == "baseline") finest = run_folder;
+      // The smallest dx of the scene's own settings, whatever order --refine listed them in.
+      const double dx = run.value("dx", 0.0);
+      if (variant.value("name", std::string()) == "baseline" && (finest.empty() || dx < finest_dx)) {
+        finest = run_folder;
+        finest_dx = dx;
+      }
     }
   }
   if (finest.empty()) {

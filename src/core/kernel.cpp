@@ -37,6 +37,17 @@ inline ValueAndDerivative wendland_c2(double r, double inverse_h, double alpha) 
           inside ? alpha * (-5.0 * q * t * t * t) * inverse_h : 0.0};
 }
 
+// W and dW/dr of a batch of distances through one kernel shape (inlined into the loop).
+template <class Shape>
+void evaluate_batch(Shape shape, const double* r, std::size_t n, double inverse_h, double alpha,
+                    double* w, double* dwdr) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const ValueAndDerivative v = shape(r[k], inverse_h, alpha);
+    w[k] = v.w;
+    dwdr[k] = v.dwdr;
+  }
+}
+
 }  // namespace
 
 CubicSplineKernel::CubicSplineKernel(double h)
@@ -49,11 +60,7 @@ double CubicSplineKernel::derivative(double r) const {
 }
 
 void CubicSplineKernel::evaluate(const double* r, std::size_t n, double* w, double* dwdr) const {
-  for (std::size_t k = 0; k < n; ++k) {
-    const ValueAndDerivative v = cubic_spline(r[k], inverse_h_, alpha_);
-    w[k] = v.w;
-    dwdr[k] = v.dwdr;
-  }
+  evaluate_batch(cubic_spline, r, n, inverse_h_, alpha_, w, dwdr);
 }
 
 WendlandC2Kernel::WendlandC2Kernel(double h)
@@ -66,11 +73,7 @@ double WendlandC2Kernel::derivative(double r) const {
 }
 
 void WendlandC2Kernel::evaluate(const double* r, std::size_t n, double* w, double* dwdr) const {
-  for (std::size_t k = 0; k < n; ++k) {
-    const ValueAndDerivative v = wendland_c2(r[k], inverse_h_, alpha_);
-    w[k] = v.w;
-    dwdr[k] = v.dwdr;
-  }
+  evaluate_batch(wendland_c2, r, n, inverse_h_, alpha_, w, dwdr);
 }
 
 const std::vector<std::string>& kernel_names() {

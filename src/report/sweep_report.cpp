@@ -43,10 +43,9 @@ const std::vector<ResultColumn>& result_columns() {
   return columns;
 }
 
-std::string axis_label(const nlohmann::json& dimension) {
+std::string axis_label(const nlohmann::json& dimension, const ParameterTable& params) {
   const std::string key = dimension.value("key", std::string());
   const std::string label = dimension.value("label", key);
-  const ParameterTable params;
   const ParamSpec* spec = params.find(key);
   return spec && spec->unit != "-" ? label + " [" + spec->unit + "]" : label;
 }
@@ -104,14 +103,16 @@ fs::path write_sweep_report(const fs::path& folder) {
     runs.push_back(std::move(run));
   }
   const std::string title = manifest.value("title", folder.filename().string());
-  const auto figures = write_sweep_plots(runs, against ? axis_label(dims[*against]) : "", folder);
+  const ParameterTable params;  // for the units of the swept keys
+  const auto figures =
+      write_sweep_plots(runs, against ? axis_label(dims[*against], params) : "", folder);
 
   mstch::array plot_list;
   for (const auto& f : figures) plot_list.push_back(mstch::map{{"src", f.src}, {"title", f.title}});
   mstch::array dimension_list;
   for (std::size_t k = 0; k < dims.size(); ++k) {
     dimension_list.push_back(mstch::map{{"key", dims[k].value("key", std::string())},
-                                        {"label", axis_label(dims[k])},
+                                        {"label", axis_label(dims[k], params)},
                                         {"last", k + 1 == dims.size()}});
   }
   // Only the columns some variant has a value for (a sweep without a wall has no wall columns).

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -82,6 +83,30 @@ double half_unit_of_last_digit(const std::string& text) {
   return 0.5 * std::pow(10.0, exponent - decimals);
 }
 
+// The leaves of a TOML value written as text ("[0.0, 1.5]"), or none when it is not TOML.
+std::optional<std::vector<Leaf>> leaves_of(const std::string& text) {
+  try {
+    std::vector<Leaf> out;
+    flatten(*toml::parse("v = " + text).get("v"), out);
+    return out;
+  } catch (const toml::parse_error&) {
+    return std::nullopt;
+  }
+}
+
+// Compares a shown TOML value with the expected leaves; counts it or reports how it differs.
+void compare_value(const ReportCell& c, const std::string& what, const std::vector<Leaf>& expected,
+                   std::vector<std::string>& problems, int& values_checked) {
+  const auto shown = leaves_of(c.text);
+  if (!shown) {
+    problems.push_back(c.key + ": " + what + " \"" + c.text + "\" is not TOML");
+  } else if (*shown != expected) {
+    problems.push_back(c.key + ": " + what + " \"" + c.text + "\" differs");
+  } else {
+    ++values_checked;
+  }
+}
+
 }  // namespace
 
 std::string read_text(const fs::path& file) {
@@ -155,16 +180,9 @@ std::vector<std::string> mismatched_cells(const fs::path& folder,
         problems.push_back(c.source + ": no value at " + c.key);
         continue;
       }
-      std::vector<Leaf> shown, expected;
+      std::vector<Leaf> expected;
       flatten(*node, expected);
-      try {
-        flatten(*toml::parse("v = " + c.text).get("v"), shown);
-      } catch (const toml::parse_error&) {
-        problems.push_back(c.key + ": shown value \"" + c.text + "\" is not TOML");
-        continue;
-      }
-      if (shown != expected) problems.push_back(c.key + ": shown \"" + c.text + "\" differs");
-      ++values_checked;
+      compare_value(c, "shown value", expected, problems, values_checked);
     } else if (c.css_class == "default") {
       // A parameter's default as declared in the parameter table.
       const ParamSpec* spec = params.find(c.key);
@@ -173,16 +191,8 @@ std::vector<std::string> mismatched_cells(const fs::path& folder,
       } else if (!spec->default_toml) {
         if (c.text != "(required)") problems.push_back(c.key + ": has no default, shows " + c.text);
       } else {
-        std::vector<Leaf> shown, declared;
-        flatten(*toml::parse("v = " + *spec->default_toml).get("v"), declared);
-        try {
-          flatten(*toml::parse("v = " + c.text).get("v"), shown);
-        } catch (const toml::parse_error&) {
-          problems.push_back(c.key + ": default \"" + c.text + "\" is not TOML");
-          continue;
-        }
-        if (shown != declared) problems.push_back(c.key + ": default \"" + c.text + "\" differs");
-        ++values_checked;
+        compare_value(c, "default", leaves_of(*spec->default_toml).value(), problems,
+                      values_checked);
       }
     } else if (c.css_class.rfind("text", 0) == 0) {
       // Words only: a number must not hide in a text cell, unchecked.

@@ -183,23 +183,12 @@ std::vector<std::string> bad_sweep_names() {
   return testing::corpus_names(testing::source_dir() / "tests" / "bad_sweeps");
 }
 
-using testing::header_value;
-
 class BadSweep : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BadSweep, RefusedWithLocationAndNothingWritten) {
-  const fs::path file = testing::source_dir() / "tests" / "bad_sweeps" / (GetParam() + ".toml");
-  const std::string expect = header_value(file, "# expect: ");
-  const std::string at = header_value(file, "# at: ");
-  ASSERT_FALSE(expect.empty() || at.empty()) << "missing '# expect:' or '# at:' line";
-  const fs::path out = testing::scratch_dir("bad_sweeps/" + GetParam());
-  const auto result = run_sphwall("sweep " + file.string() + " -o " + out.string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find(expect), std::string::npos) << result.output;
-  const std::string location = file.string() + ":" + at + ": error: ";
-  EXPECT_NE(result.output.find(location), std::string::npos)
-      << "expected '" << location << "' in:\n" << result.output;
-  EXPECT_FALSE(fs::exists(out)) << "a refused sweep must leave no folder";
+  testing::expect_refused_as_its_header_says(
+      "sweep", testing::source_dir() / "tests" / "bad_sweeps" / (GetParam() + ".toml"),
+      testing::scratch_dir("bad_sweeps/" + GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadSweep, ::testing::ValuesIn(bad_sweep_names()));
