@@ -28,6 +28,16 @@ add_custom_target(sphwall_version
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp
   COMMENT "version header")
 
+# Instruction set the code is compiled for. "native" (the default) uses everything the build
+# machine's processor has (AVX2, FMA, AVX-512 where present): the pair loops and the kernel
+# batches run about 20 % faster than with the x86-64 baseline. A binary built so runs only on
+# processors with the same instructions; for one that runs anywhere, configure with
+# -DSPHWALL_ARCH=x86-64 (or any value -march accepts; empty leaves the compiler's default).
+set(SPHWALL_ARCH "native" CACHE STRING "Value of -march for every target (empty: compiler default)")
+if(SPHWALL_ARCH)
+  add_compile_options(-march=${SPHWALL_ARCH})
+endif()
+
 # g++ 12 reports -Wmaybe-uninitialized falsely for brace-initialised std::string members.
 set(SPHWALL_WARNING_EXCEPTIONS -Wno-maybe-uninitialized)
 
