@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "materials/linear_elastic.hpp"
 
 namespace sphwall {
 
@@ -17,20 +16,6 @@ namespace {
 // relative level, well under the truncation error of the explicit step.
 constexpr double kOnSurfaceRelativeTolerance = 1e-8;
 
-// Deviatoric stress s = σ − ⅓ I1 I, in-plane block and out-of-plane entry.
-struct Deviator {
-  Mat2 plane;
-  double zz;
-};
-
-Deviator deviator(const Stress& stress) {
-  const double mean = stress.trace() / 3.0;
-  return {stress.plane - mean * Mat2::Identity(), stress.zz - mean};
-}
-
-// √J2 with J2 = ½ s:s; squaredNorm counts s_xy and s_yx, i.e. the shear twice.
-double sqrt_j2(const Deviator& s) { return std::sqrt(0.5 * (s.plane.squaredNorm() + s.zz * s.zz)); }
-
 // √(9 + 12 tan²φ), the plane-strain denominator of α_φ and k_c (physics.md §4).
 double plane_strain_denominator(double friction_angle) {
   const double tan_phi = std::tan(friction_angle);
@@ -39,91 +24,132 @@ double plane_strain_denominator(double friction_angle) {
 
 }  // namespace
 
-double drucker_prager_yield(const Stress& stress, double alpha_phi, double k_c) {
-  return sqrt_j2(deviator(stress)) + alpha_phi * stress.trace() - k_c;
-}
-
 DruckerPrager::DruckerPrager(double density, ElasticModuli moduli, double friction_angle_rad,
                              double cohesion_pa, double dilatancy_angle_rad)
     : density_(density),
       moduli_(moduli),
+      shear_(moduli.shear()),
+      bulk_(moduli.bulk()),
       alpha_phi_(std::tan(friction_angle_rad) / plane_strain_denominator(friction_angle_rad)),
       k_c_(3.0 * cohesion_pa / plane_strain_denominator(friction_angle_rad)),
       sin_dilatancy_(std::sin(dilatancy_angle_rad)) {}
 
 double DruckerPrager::wave_speed() const { return std::sqrt(moduli_.p_wave() / density_); }
 
-double DruckerPrager::plastic_multiplier_rate(const Stress& stress, const Mat2& strain_rate) const {
-  const Deviator s = deviator(stress);
-  const double root_j2 = sqrt_j2(s);
+// The update works on the four independent components of the symmetric plane-strain stress as
+// scalars: it runs once per particle and step, and Eigen's 2×2 temporaries would make round
+// trips through memory between the steps below.
+namespace {
+
+using Components = StressComponents;
+
+Components components(const Stress& s) { return {s.plane(0, 0), s.plane(1, 1), s.plane(0, 1), s.zz}; }
+
+Stress to_stress(const Components& c) {
+  Stress s;
+  s.plane << c.xx, c.xy, c.xy, c.yy;
+  s.zz = c.zz;
+  return s;
+}
+
+// s = σ − ⅓ I1 I.
+Components deviator_of(const Components& c) {
+  const double mean = c.trace() / 3.0;
+  return {c.xx - mean, c.yy - mean, c.xy, c.zz - mean};
+}
+
+// √J2, J2 = ½ s:s with the shear counted twice (s_xy and s_yx).
+double root_j2_of(const Components& s) {
+  return std::sqrt(0.5 * (s.xx * s.xx + s.yy * s.yy + 2.0 * s.xy * s.xy + s.zz * s.zz));
+}
+
+}  // namespace
+
+double drucker_prager_yield(const Stress& stress, double alpha_phi, double k_c) {
+  const Components c = components(stress);
+  return root_j2_of(deviator_of(c)) + alpha_phi * c.trace() - k_c;
+}
+
+double DruckerPrager::plastic_multiplier_rate(double i1, double root_j2, double s_dot_rate,
+                                              double volumetric_rate) const {
   // At the apex (s = 0) the flow direction s/√J2 is undefined; the return mapping handles it.
   if (root_j2 <= 0.0) return 0.0;
-  const double i1 = stress.trace();
   const double f = root_j2 + alpha_phi_ * i1 - k_c_;
   const double tolerance =
       kOnSurfaceRelativeTolerance * (k_c_ + std::abs(alpha_phi_ * i1) + root_j2);
   if (f < -tolerance) return 0.0;
-
-  const double G = moduli_.shear();
-  const double K = moduli_.bulk();
-  // s:ε̇ over the in-plane block only, since ε̇zz = 0 in plane strain.
-  const double s_dot_rate = (s.plane.array() * strain_rate.array()).sum();
+  const double G = shear_;
+  const double K = bulk_;
   // λ̇ = (3 α_φ K tr(ε̇) + (G/√J2) s:ε̇) / (27 α_φ K sinψ + G)   (physics.md §4, Bui 2008)
-  const double rate = (3.0 * alpha_phi_ * K * strain_rate.trace() + (G / root_j2) * s_dot_rate) /
+  const double rate = (3.0 * alpha_phi_ * K * volumetric_rate + (G / root_j2) * s_dot_rate) /
                       (27.0 * alpha_phi_ * K * sin_dilatancy_ + G);
   return std::max(rate, 0.0);  // unloading (λ̇ ≤ 0) is elastic
 }
 
 Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, double spin, double dt,
                              MaterialState& state) const {
-  // Elastic part: Jaumann rotation + 2G ė + K tr(ε̇) I.
-  double rate_zz = 0.0;
-  Mat2 rate = elastic_stress_rate(stress, strain_rate, spin, moduli_, rate_zz);
+  const double G = shear_;
+  const double K = bulk_;
+  const Components sigma = components(stress);
+  const double exx = strain_rate(0, 0), eyy = strain_rate(1, 1), exy = strain_rate(0, 1);
+  const double volumetric = exx + eyy;  // tr(ε̇), ε̇zz = 0
+
+  // Elastic part (physics.md §4): Jaumann rotation σ·ω̇ᵀ + ω̇·σ with ω̇ = [[0, ω], [−ω, 0]],
+  // plus 2G ė + K tr(ε̇) I, ė = ε̇ − ⅓ tr(ε̇) I (ė_zz = −⅓ tr(ε̇)).
+  const double third = volumetric / 3.0;
+  Components rate{2.0 * spin * sigma.xy + 2.0 * G * (exx - third) + K * volumetric,
+                  -2.0 * spin * sigma.xy + 2.0 * G * (eyy - third) + K * volumetric,
+                  spin * (sigma.yy - sigma.xx) + 2.0 * G * exy,
+                  2.0 * G * (-third) + K * volumetric};
 
   // Plastic corrector −λ̇ [9K sinψ I + (G/√J2) s] (physics.md §4). I is the 3D identity, so the
-  // correction acts on σzz as well.
-  const double multiplier_rate = plastic_multiplier_rate(stress, strain_rate);
+  // correction acts on σzz as well. s:ε̇ runs over the in-plane block only (ε̇zz = 0).
+  const Components s = deviator_of(sigma);
+  const double root_j2 = root_j2_of(s);
+  const double s_dot_rate = s.xx * exx + s.yy * eyy + 2.0 * s.xy * exy;
+  const double multiplier_rate =
+      plastic_multiplier_rate(sigma.trace(), root_j2, s_dot_rate, volumetric);
   if (multiplier_rate > 0.0) {
-    const Deviator s = deviator(stress);
-    const double flow_scale = moduli_.shear() / sqrt_j2(s);
-    const double volumetric = 9.0 * moduli_.bulk() * sin_dilatancy_;
-    rate -= multiplier_rate * (volumetric * Mat2::Identity() + flow_scale * s.plane);
-    rate_zz -= multiplier_rate * (volumetric + flow_scale * s.zz);
+    const double flow_scale = G / root_j2;
+    const double volumetric_flow = 9.0 * K * sin_dilatancy_;
+    rate.xx -= multiplier_rate * (volumetric_flow + flow_scale * s.xx);
+    rate.yy -= multiplier_rate * (volumetric_flow + flow_scale * s.yy);
+    rate.xy -= multiplier_rate * flow_scale * s.xy;
+    rate.zz -= multiplier_rate * (volumetric_flow + flow_scale * s.zz);
     state.plastic_strain += dt * multiplier_rate;
   }
 
-  Stress trial;
-  trial.plane = stress.plane + dt * rate;
-  trial.zz = stress.zz + dt * rate_zz;
-  return return_to_yield_surface(trial, state);
+  const Components trial{sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
+                         sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz};
+  return to_stress(return_to_yield_surface(trial, state));
 }
 
-Stress DruckerPrager::return_to_yield_surface(Stress stress, MaterialState& state) const {
+Components DruckerPrager::return_to_yield_surface(Components c, MaterialState& state) const {
   // (1) Tension cracking (Bui 2008, physics.md §4): beyond the apex, −α_φ I1 + k_c < 0, shift the
   // normal stresses by ⅓ (I1 − k_c/α_φ) so that I1 = k_c/α_φ. The apex is at infinity for φ = 0.
-  if (alpha_phi_ > 0.0 && -alpha_phi_ * stress.trace() + k_c_ < 0.0) {
-    const double shift = (stress.trace() - k_c_ / alpha_phi_) / 3.0;
-    stress.plane.diagonal().array() -= shift;
-    stress.zz -= shift;
+  if (alpha_phi_ > 0.0 && -alpha_phi_ * c.trace() + k_c_ < 0.0) {
+    const double shift = (c.trace() - k_c_ / alpha_phi_) / 3.0;
+    c.xx -= shift;
+    c.yy -= shift;
+    c.zz -= shift;
   }
 
   // (2) Stress scaling (Bui 2008, physics.md §4): if √J2 exceeds the surface radius −α_φ I1 + k_c,
   // scale the deviator s ← r s, r = (−α_φ I1 + k_c)/√J2, keeping the mean stress. After cracking
   // the radius is zero (up to round-off, hence the clamp r ≥ 0), so the deviator vanishes.
-  const Deviator s = deviator(stress);
-  const double root_j2 = sqrt_j2(s);
-  const double radius = -alpha_phi_ * stress.trace() + k_c_;
+  const Components s = deviator_of(c);
+  const double root_j2 = root_j2_of(s);
+  const double radius = -alpha_phi_ * c.trace() + k_c_;
   if (root_j2 > 0.0 && radius < root_j2) {
     const double ratio = std::max(radius, 0.0) / root_j2;
-    const double mean = stress.trace() / 3.0;
-    stress.plane = ratio * s.plane + mean * Mat2::Identity();
-    stress.zz = ratio * s.zz + mean;
+    const double mean = c.trace() / 3.0;
+    c = {ratio * s.xx + mean, ratio * s.yy + mean, ratio * s.xy, ratio * s.zz + mean};
     // The scaling lowers √J2 by (1 − r)√J2, which is what a deviatoric plastic flow of
     // Δλ = (1 − r)√J2 / G produces (its stress correction is −Δλ G s/√J2). Counting it keeps the
     // accumulated plastic strain meaningful for particles that yield within one step or crack.
-    state.plastic_strain += (1.0 - ratio) * root_j2 / moduli_.shear();
+    state.plastic_strain += (1.0 - ratio) * root_j2 / shear_;
   }
-  return stress;
+  return c;
 }
 
 }  // namespace sphwall

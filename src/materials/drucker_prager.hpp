@@ -7,6 +7,12 @@
 
 namespace sphwall {
 
+// The four independent components of a symmetric plane-strain stress (or of its deviator).
+struct StressComponents {
+  double xx, yy, xy, zz;
+  double trace() const { return xx + yy + zz; }  // I1
+};
+
 class DruckerPrager final : public Material {
  public:
   DruckerPrager(double density, ElasticModuli moduli, double friction_angle_rad, double cohesion_pa,
@@ -23,13 +29,17 @@ class DruckerPrager final : public Material {
   double k_c() const { return k_c_; }
 
  private:
-  // λ̇ of physics.md §4 if the stress is on the yield surface and loading, else 0.
-  double plastic_multiplier_rate(const Stress& stress, const Mat2& strain_rate) const;
+  // λ̇ of physics.md §4 if the stress (I1, √J2) is on the yield surface and loading, else 0;
+  // s:ε̇ and tr(ε̇) from the strain rate.
+  double plastic_multiplier_rate(double i1, double root_j2, double s_dot_rate,
+                                 double volumetric_rate) const;
   // Bui 2008 return mapping: tension cracking, then deviatoric stress scaling.
-  Stress return_to_yield_surface(Stress stress, MaterialState& state) const;
+  StressComponents return_to_yield_surface(StressComponents stress, MaterialState& state) const;
 
   double density_;
   ElasticModuli moduli_;
+  double shear_;  // G, from moduli_ once
+  double bulk_;   // K
   double alpha_phi_;
   double k_c_;
   double sin_dilatancy_;

@@ -40,7 +40,12 @@ struct ElasticModuli {
 
 // Jaumann co-rotational term σ·ω̇ᵀ + ω̇·σ for the in-plane block (physics.md §4), with
 // ω̇ = [[0, spin], [−spin, 0]]; σzz does not rotate in plane strain.
-Mat2 jaumann_rotation(const Mat2& sigma, double spin);
+// Inline: it runs once per particle and step, inside the materials' updates.
+inline Mat2 jaumann_rotation(const Mat2& sigma, double spin) {
+  Mat2 omega;
+  omega << 0.0, spin, -spin, 0.0;
+  return sigma * omega.transpose() + omega * sigma;
+}
 
 // Builds the model the spec names; throws std::invalid_argument for an unknown model.
 std::unique_ptr<Material> make_material(const MaterialSpec& spec);
