@@ -19,6 +19,14 @@ class ArtificialViscosity final : public Effect {
   double pi(const Vec2& xij, const Vec2& vij, double c_mean, double rho_mean, double h) const;
 
  private:
+  // Π_ij = numerator / denominator (see pi()); the loop divides a batch of pairs at once.
+  struct Fraction {
+    double numerator;
+    double denominator;
+  };
+  Fraction pi_fraction(const Vec2& xij, const Vec2& vij, double c_mean, double rho_mean,
+                       double h) const;
+
   double alpha_;
   double beta_;
 };
