@@ -99,7 +99,7 @@ void VerletNeighbourSearch::refresh(const ParticleSet& p, const Kernel& kernel,
 void VerletNeighbourSearch::refresh_rows(const ParticleSet& p, const Kernel& kernel,
                                          const CandidateRows& candidates, bool with_values,
                                          NeighbourRows& rows) const {
-  const std::vector<Vec2>& x = p.position;
+  const Vec2* x = p.position.data();
   const std::size_t soil = p.soil_count();
   const double support2 = support_ * support_;
   const auto n = static_cast<long>(soil);
@@ -108,32 +108,45 @@ void VerletNeighbourSearch::refresh_rows(const ParticleSet& p, const Kernel& ker
   rows.ends_.resize(soil);
   rows.entries_.resize(candidates.partners.size());
   rows.values_.resize(with_values ? rows.entries_.size() : 0);
+  // Raw pointers: the stores into the rows cannot alias what the loop reads, which the
+  // compiler cannot tell from the vectors themselves.
+  const std::size_t* candidate_offsets = candidates.offsets.data();
+  const int* candidate_partners = candidates.partners.data();
+  NeighbourEntry* entries = rows.entries_.data();
+  double* values = rows.values_.data();
+  std::size_t* ends = rows.ends_.data();
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    // The accepted pairs of a row are evaluated in batches: one kernel call per batch.
+    // The pairs of a row within the support are collected without a branch (the index
+    // advances by the comparison), then evaluated in batches: one kernel call per batch.
     constexpr std::size_t kBatch = 64;
     int partner[kBatch];
-    double r[kBatch], w[kBatch], dwdr[kBatch];
-    std::size_t k = rows.offsets_[i];
+    double r2[kBatch], r[kBatch], w[kBatch], dwdr[kBatch];  // dwdr becomes F = (dW/dr)/r
+    std::size_t k = candidate_offsets[i];
     std::size_t filled = 0;
     auto flush = [&] {
+      for (std::size_t b = 0; b < filled; ++b) r[b] = std::sqrt(r2[b]);
       kernel.evaluate(r, filled, w, dwdr);
+      for (std::size_t b = 0; b < filled; ++b) dwdr[b] = r[b] > 0.0 ? dwdr[b] / r[b] : 0.0;
+      if (with_values) std::copy(w, w + filled, values + k);
       for (std::size_t b = 0; b < filled; ++b) {
-        if (with_values) rows.values_[k] = w[b];
-        rows.entries_[k++] = NeighbourEntry{partner[b], r[b] > 0.0 ? dwdr[b] / r[b] : 0.0};
+        entries[k + b] = NeighbourEntry{partner[b], dwdr[b]};
       }
+      k += filled;
       filled = 0;
     };
-    for (std::size_t c = candidates.offsets[i]; c < candidates.offsets[i + 1]; ++c) {
-      const int j = candidates.partners[c];
-      const double r2 = (x[i] - x[j]).squaredNorm();
-      if (r2 >= support2) continue;
+    const Vec2 xi = x[i];
+    const std::size_t last = candidate_offsets[i + 1];
+    for (std::size_t c = candidate_offsets[i]; c < last; ++c) {
+      const int j = candidate_partners[c];
+      const double d2 = (xi - x[j]).squaredNorm();
       partner[filled] = j;
-      r[filled] = std::sqrt(r2);
-      if (++filled == kBatch) flush();
+      r2[filled] = d2;
+      filled += d2 < support2 ? 1 : 0;
+      if (filled == kBatch) flush();
     }
     if (filled > 0) flush();
-    rows.ends_[i] = k;
+    ends[i] = k;
   }
 }
 
