@@ -3,6 +3,7 @@
 // the skin without one; and it asks for a rebuild once they may have moved beyond it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -44,8 +45,10 @@ std::size_t expect_lists_match_brute_force(const ParticleSet& p, const Kernel& k
       found_inner.insert(e.j);
       const Vec2 xij = x[i] - x[e.j];
       EXPECT_DOUBLE_EQ(lists.inner.value(k++), kernel.value(xij.norm()));
-      EXPECT_NEAR((e.grad(xij) - xij / xij.norm() * kernel.derivative(xij.norm())).norm(), 0.0,
-                  1e-9);
+      // F_ij is held in single precision (NeighbourEntry): the gradient is exact up to one
+      // rounding of F to float, 2⁻²⁴ relative, plus a few ulp of the double arithmetic.
+      const Vec2 exact = xij / xij.norm() * kernel.derivative(xij.norm());
+      EXPECT_LE((e.grad(xij) - exact).norm(), (std::ldexp(1.0, -24) + 1e-14) * exact.norm());
     }
     for (const auto& e : lists.boundary.row(i)) found_boundary.insert(e.j);
     EXPECT_EQ(found_inner, inner) << "particle " << i;

@@ -60,13 +60,16 @@ class CellGrid {
 };
 
 // One pair (i, j) of a row of particle i. The gradient is stored as the scalar F_ij with
-// ∇_i W_ij = x_ij F_ij, F_ij = (dW/dr)/r (0 at r = 0): 16 bytes a pair instead of 32, and the
-// effects, which read x_j anyway, get bit for bit the gradient x_ij (dW/dr / r).
+// ∇_i W_ij = x_ij F_ij, F_ij = (dW/dr)/r (0 at r = 0), in single precision: 8 bytes a pair
+// (16 with F in double, 32 for the gradient vector). Every pair loop of a step streams these entries, and
+// beyond the cache their size sets the loops' speed. F_ij is rounded once, to a relative 6e-8,
+// far below the kernel's discretisation error; F_ij and F_ji round alike (same r), so the pair
+// forces stay equal and opposite. The effects, which read x_j anyway, form x_ij F_ij in double.
 struct NeighbourEntry {
   int j;
-  double grad_factor;  // F_ij = (dW/dr)(r_ij) / r_ij
+  float grad_factor;  // F_ij = (dW/dr)(r_ij) / r_ij
   // ∇_i W_ij from x_ij = x_i − x_j.
-  Vec2 grad(const Vec2& xij) const { return xij * grad_factor; }
+  Vec2 grad(const Vec2& xij) const { return xij * static_cast<double>(grad_factor); }
 };
 
 // Rows: neighbours of particle i are entries_[offsets_[i] .. ends_[i]); a row may have room

@@ -130,7 +130,7 @@ void VerletNeighbourSearch::refresh_rows(const ParticleSet& p, const Kernel& ker
       for (std::size_t b = 0; b < filled; ++b) dwdr[b] = r[b] > 0.0 ? dwdr[b] / r[b] : 0.0;
       if (with_values) std::copy(w, w + filled, values + k);
       for (std::size_t b = 0; b < filled; ++b) {
-        entries[k + b] = NeighbourEntry{partner[b], dwdr[b]};
+        entries[k + b] = NeighbourEntry{partner[b], static_cast<float>(dwdr[b])};
       }
       k += filled;
       filled = 0;
