@@ -10,14 +10,10 @@ add_library(sphwall_solver STATIC
   materials/linear_elastic.cpp
   materials/material_factory.cpp
   physics/artificial_stress.cpp
-  physics/artificial_viscosity.cpp
-  physics/continuity.cpp
   physics/dummy_boundary.cpp
   physics/effect_names.cpp
   physics/effect_registry.cpp
   physics/gravity.cpp
-  physics/strain_rate.cpp
-  physics/stress_divergence.cpp
   physics/rigid_wall.cpp
   physics/velocity_damping.cpp
   physics/wall_soil_interaction.cpp

@@ -2,7 +2,11 @@
 // for the whole step loop. Both read summary.json of short runs of tests/scenes/backfill_*.toml.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "run_command.hpp"
+#include "run_folder_compare.hpp"
 #include "summary_file.hpp"
 
 namespace sphwall {
@@ -47,15 +51,30 @@ TEST(EffectsByScene, WallRunsOnlyWhenTheSceneHasOne) {
   const auto without = run_scene("backfill_no_wall.toml", "effects_without_wall");
   EXPECT_FALSE(has_effect(without, "rigid_wall"));
   EXPECT_FALSE(without.contains("wall"));
-  // The rest is the same in both.
-  for (const auto* name : {"continuity", "strain_rate"}) {
-    expect_called_every_step(with_wall, name, 1, 0);
-    expect_called_every_step(without, name, 1, 0);
-  }
-  for (const auto* name : {"stress_divergence", "gravity", "artificial_viscosity"}) {
+  // The rest is the same in both. The pair sums run as one pass a phase (pair_pass.hpp).
+  expect_called_every_step(with_wall, "continuity+strain_rate", 1, 0);
+  expect_called_every_step(without, "continuity+strain_rate", 1, 0);
+  for (const auto* name : {"stress_divergence+artificial_viscosity", "gravity"}) {
     expect_called_every_step(with_wall, name, 1, 1);
     expect_called_every_step(without, name, 1, 1);
   }
+}
+
+bool any_effect_mentions(const nlohmann::json& summary, const std::string& part) {
+  for (const auto& e : summary["effects"]) {
+    if (e["name"].get<std::string>().find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(EffectsByScene, ArtificialViscosityOnlyWhenListed) {
+  const auto without = run_scene("backfill_no_wall.toml", "effects_no_viscosity",
+                                 R"(--set 'effects=["gravity"]')");
+  expect_called_every_step(without, "stress_divergence", 1, 1);
+  EXPECT_FALSE(any_effect_mentions(without, "artificial_viscosity"));
+  const auto with = run_scene("backfill_no_wall.toml", "effects_viscosity");
+  expect_called_every_step(with, "stress_divergence+artificial_viscosity", 1, 1);
+  EXPECT_FALSE(has_effect(with, "stress_divergence"));  // not a second, separate pass
 }
 
 TEST(EffectsByScene, ArtificialStressOnlyWithCohesionOrWhenListed) {
@@ -72,6 +91,49 @@ TEST(EffectsByScene, ArtificialStressOnlyWithCohesionOrWhenListed) {
       "backfill_no_wall.toml", "effects_listed",
       R"(--set 'effects=["gravity","artificial_viscosity","artificial_stress"]')");
   expect_called_every_step(listed, "artificial_stress", 1, 1);
+}
+
+// With sph.fused_pair_passes = false each pair sum is a pass and a timer of its own. The
+// results are those of the fused passes up to the order in which the accelerations are added:
+// the kinetic energy agrees to round-off until, late in the run, a threshold of the contact or
+// plasticity model is crossed a step apart in the two runs (here near t = 0.018 s), after which
+// the two differ at the 1e-6 level. So: 1e-9 over the first 0.015 s, 1e-4 over the whole run
+// (a missing or wrong pair term changes the kinetic energy by far more).
+TEST(EffectsByScene, UnfusedPassesTimeEachEffectAndAgreeWithTheFusedOnes) {
+  const auto fused_dir = testing::scratch_dir("effects_fused");
+  const auto unfused_dir = testing::scratch_dir("effects_unfused");
+  const auto file = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  ASSERT_EQ(run_sphwall("run " + file.string() + " -o " + fused_dir.string() + " --quiet")
+                .exit_code,
+            0);
+  ASSERT_EQ(run_sphwall("run " + file.string() + " -o " + unfused_dir.string() +
+                        " --quiet --set sph.fused_pair_passes=false")
+                .exit_code,
+            0);
+  const auto unfused = read_summary(unfused_dir);
+  for (const auto* name : {"continuity", "strain_rate"}) {
+    expect_called_every_step(unfused, name, 1, 0);
+  }
+  for (const auto* name : {"stress_divergence", "artificial_viscosity"}) {
+    expect_called_every_step(unfused, name, 1, 1);
+  }
+  EXPECT_FALSE(any_effect_mentions(unfused, "+"));
+  const auto t = testing::series_dataset(fused_dir / "series.h5", "t");
+  const auto a = testing::series_dataset(fused_dir / "series.h5", "kinetic_energy");
+  const auto b = testing::series_dataset(unfused_dir / "series.h5", "kinetic_energy");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(t.size(), a.size());
+  ASSERT_GT(a.size(), 10u);
+  const double scale = *std::max_element(a.begin(), a.end());
+  double early = 0.0, whole = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double d = std::abs(a[k] - b[k]);
+    if (t[k] <= 0.015) early = std::max(early, d);
+    whole = std::max(whole, d);
+  }
+  EXPECT_LE(early, 1e-9 * scale);
+  EXPECT_LE(whole, 1e-4 * scale);
+  EXPECT_EQ(read_summary(fused_dir)["steps"], unfused["steps"]);
 }
 
 // The per-effect timers (with the run's own output timer) add up to the step loop's time: the

@@ -8,6 +8,7 @@
 #include "physics/continuity.hpp"
 #include "physics/dummy_boundary.hpp"
 #include "physics/gravity.hpp"
+#include "physics/pair_pass.hpp"
 #include "physics/rigid_wall.hpp"
 #include "physics/strain_rate.hpp"
 #include "physics/stress_divergence.hpp"
@@ -19,9 +20,6 @@ namespace {
 
 std::unique_ptr<Effect> make_selectable(const std::string& name, const Scene& scene) {
   if (name == "gravity") return std::make_unique<Gravity>(scene.gravity);
-  if (name == "artificial_viscosity") {
-    return std::make_unique<ArtificialViscosity>(scene.viscosity_alpha, scene.viscosity_beta);
-  }
   if (name == "artificial_stress") {
     const auto kernel = make_kernel(scene.kernel, scene.smoothing_length());
     return std::make_unique<ArtificialStress>(scene.artificial_stress_epsilon,
@@ -47,10 +45,39 @@ std::vector<ActiveEffect> build_effects(const Scene& scene, const ParticleSet& p
     out.push_back({std::make_unique<DummyBoundary>(scene.beta_max, std::move(surfaces)),
                    "implied by [boundaries]"});
   }
-  out.push_back({std::make_unique<Continuity>(), "core"});
-  out.push_back({std::make_unique<StrainRate>(), "core"});
-  out.push_back({std::make_unique<StressDivergence>(), "core"});
+  // The pair sums run as one pass a phase (pair_pass.hpp): the rates, and the momentum
+  // equation's stress part with the artificial viscosity when the scene lists it. Unfused,
+  // each is a pass of its own, timed on its own.
+  const bool viscosity = scene.has_effect("artificial_viscosity");
+  const ArtificialViscosity viscosity_term(scene.viscosity_alpha, scene.viscosity_beta);
+  if (scene.fused_pair_passes) {
+    out.push_back({std::make_unique<PairPass<Continuity, StrainRate>>(Phase::Rates, Continuity{},
+                                                                      StrainRate{}),
+                   "core"});
+    if (viscosity) {
+      out.push_back({std::make_unique<PairPass<StressDivergence, ArtificialViscosity>>(
+                         Phase::Forces, StressDivergence{}, viscosity_term),
+                     "core; artificial_viscosity listed in effects"});
+    } else {
+      out.push_back({std::make_unique<PairPass<StressDivergence>>(Phase::Forces,
+                                                                   StressDivergence{}),
+                     "core"});
+    }
+  } else {
+    out.push_back({std::make_unique<PairPass<Continuity>>(Phase::Rates, Continuity{}), "core"});
+    out.push_back({std::make_unique<PairPass<StrainRate>>(Phase::Rates, StrainRate{}), "core"});
+    out.push_back(
+        {std::make_unique<PairPass<StressDivergence>>(Phase::Forces, StressDivergence{}), "core"});
+  }
   for (const auto& name : scene.effects) {
+    if (name == "artificial_viscosity") {
+      if (!scene.fused_pair_passes) {
+        out.push_back({std::make_unique<PairPass<ArtificialViscosity>>(Phase::Forces,
+                                                                       viscosity_term),
+                       "listed in effects"});
+      }
+      continue;  // else in the forces pass above
+    }
     out.push_back({make_selectable(name, scene), "listed in effects"});
   }
   for (std::size_t w = 0; w < scene.walls.size(); ++w) {

@@ -81,6 +81,9 @@ ParameterTable::ParameterTable() {
         1.0, 2.5);
   b.add("sph.kernel", T::Choice, "-", "\"cubic_spline\"", "smoothing kernel").choices =
       kernel_names();
+  b.add("sph.fused_pair_passes", T::Boolean, "-", "true",
+        "sum the pair terms of a phase in one pass over the neighbours (false: one pass and one "
+        "timer per effect, slower)");
 
   range(b.add("time.end", T::Real, "s", std::nullopt, "simulated end time"), 0.0, 1e5, true);
   range(b.add("time.output_interval", T::Real, "s", std::nullopt,

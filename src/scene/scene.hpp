@@ -74,6 +74,7 @@ struct Scene {
   double dx = 0.0;
   double h_over_dx = 1.3;
   std::string kernel;
+  bool fused_pair_passes = true;  // pair terms of a phase in one pass (physics/pair_pass.hpp)
   double smoothing_length() const { return h_over_dx * dx; }
 
   double end_time = 0.0;

@@ -53,6 +53,7 @@ struct SceneBuilder {
     s.dx = real("sph.dx");
     s.h_over_dx = real("sph.h_over_dx");
     s.kernel = text("sph.kernel");
+    s.fused_pair_passes = node("sph.fused_pair_passes").value<bool>().value();
     s.end_time = real("time.end");
     s.output_interval = real("time.output_interval");
     s.series_interval = real("time.series_interval");
