@@ -4,7 +4,9 @@
 // prints a markdown table. Throughput = soil particles × time steps ÷ wall seconds of the steps.
 //
 //   solver_bench [--out FILE] [--scene SCENE] [--particles 5000,20000,...] [--threads 1,2]
-//                [--particle-steps N] [--repeats R]
+//                [--particle-steps N] [--repeats R] [--set key=value]...
+// --set changes the scene for every case, e.g. --set sph.fused_pair_passes=false for a time per
+// effect with every pair sum in a pass of its own.
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -37,6 +39,7 @@ struct Options {
   double particle_steps = 1e7;  // per repeat: steps = this / particles, within [20, 2000]
   int repeats = 3;
   double column_area = 0.2 * 0.1;  // m², the soil region of the column collapse
+  std::vector<std::string> overrides;  // --set key=value
 };
 
 template <class T>
@@ -63,6 +66,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--particle-steps") o.particle_steps = std::stod(value());
     else if (a == "--repeats") o.repeats = std::stoi(value());
     else if (a == "--column-area") o.column_area = std::stod(value());
+    else if (a == "--set") o.overrides.push_back(value());
     else throw std::invalid_argument("unknown option " + a);
   }
   return o;
@@ -168,7 +172,7 @@ int main(int argc, char** argv) {
     const auto steps = static_cast<std::size_t>(
         std::clamp(o.particle_steps / static_cast<double>(n), 20.0, 2000.0));
     for (int threads : o.threads) {
-      SolverCase c{o.scene, dx, steps, threads, {}};
+      SolverCase c{o.scene, dx, steps, threads, o.overrides};
       json repeats = json::array();
       json best;
       double rss = 0.0;       // peak RSS when the steps ended (the case's own arrays)
@@ -228,6 +232,7 @@ int main(int argc, char** argv) {
                                        "seconds of the steps (setup and first search excluded)"},
                         {"machine", sphwall::bench::machine_info()},
                         {"scene", o.scene.filename().string()},
+                        {"overrides", o.overrides},
                         {"repeats", o.repeats},
                         {"particle_steps_per_repeat", o.particle_steps},
                         {"cases", cases},
