@@ -90,6 +90,11 @@ class NeighbourRows {
     return {entries_.data() + offsets_[i], entries_.data() + ends_[i]};
   }
   std::size_t begin_index(std::size_t i) const { return offsets_[i]; }
+  // Asks for the first three cache lines of row i (24 entries, a typical row) ahead of use.
+  void prefetch_row(std::size_t i) const {
+    const NeighbourEntry* first = entries_.data() + offsets_[i];
+    for (int line = 0; line < 3; ++line) __builtin_prefetch(first + 8 * line);
+  }
   // Entries including spare room: arrays indexed like entries_ have this size.
   std::size_t total() const { return entries_.size(); }
   double value(std::size_t k) const { return values_[k]; }

@@ -53,7 +53,9 @@ class PairPass final : public Effect {
     const ParticleSet& p = ctx.particles;
     const NeighbourRows& inner = ctx.neighbours.inner;
     const NeighbourRows& boundary = ctx.neighbours.boundary;
-    for_each_particle(p.soil_count(), [&](std::size_t i) {
+    const std::size_t n = p.soil_count();
+    for_each_particle(n, [&](std::size_t i) {
+      if (i + kRowsAhead < n) inner.prefetch_row(i + kRowsAhead);
       auto a = first_.row(ctx, i);
       auto b = second_.row(ctx, i);
       const Vec2 xi = p.position[i];
@@ -76,6 +78,9 @@ class PairPass final : public Effect {
     });
   }
 
+  // The rows are fetched this many particles ahead: beyond the cache, the hardware prefetcher
+  // alone left each pass waiting on them (320k particles: 378 → about 320 ns a particle-step).
+  static constexpr std::size_t kRowsAhead = 32;
   Phase phase_;
   First first_;
   Second second_;
