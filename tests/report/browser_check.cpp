@@ -101,7 +101,10 @@ BrowserResult load_in_chromium(const fs::path& report, const fs::path& screensho
   }
   html.insert(head + 6, kProbe);
   std::ofstream(probe) << html;
-  const fs::path profile = screenshot.parent_path() / "chromium-profile";
+  // A profile of its own per screenshot: tests that load reports run in parallel, and a
+  // shared profile folder removed by one while the other's Chromium uses it crashes it.
+  const fs::path profile =
+      screenshot.parent_path() / (screenshot.stem().string() + "-chromium-profile");
   fs::remove_all(profile);
   const Output dom = run(chromium_command(profile) + "--dump-dom --virtual-time-budget=10000 'file://" +
                          probe.string() + "' 2>/dev/null");
