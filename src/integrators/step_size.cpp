@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace sphwall {
 
@@ -64,19 +65,30 @@ ParticleScan scan_particles(const ParticleSet& p, const ScanLimits* limits) {
   const long n = static_cast<long>(p.soil_count());
   double v2 = 0.0, a2 = 0.0, c = 0.0;
   long bad = n;
+  // The kinetic energy is summed in fixed blocks of particles, each in particle order, and
+  // the block sums in block order: the same sum for any thread count, in the same parallel
+  // pass as the maxima.
+  constexpr long kBlock = 4096;
+  const long blocks = (n + kBlock - 1) / kBlock;
+  std::vector<double> block_energy(static_cast<std::size_t>(blocks), 0.0);
   // max and min are exact in any order: these reductions do not depend on the thread count.
 #pragma omp parallel for schedule(static) reduction(max : v2, a2, c) reduction(min : bad)
-  for (long i = 0; i < n; ++i) {
-    v2 = std::max(v2, p.velocity[i].squaredNorm());
-    a2 = std::max(a2, p.acceleration[i].squaredNorm());
-    c = std::max(c, p.sound_speed[i]);
-    if (classify(p, limits, static_cast<std::size_t>(i)) != ScanFailure::None) {
-      bad = std::min(bad, i);
+  for (long b = 0; b < blocks; ++b) {
+    double energy = 0.0;
+    for (long i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+      const double speed2 = p.velocity[i].squaredNorm();
+      v2 = std::max(v2, speed2);
+      a2 = std::max(a2, p.acceleration[i].squaredNorm());
+      c = std::max(c, p.sound_speed[i]);
+      energy += 0.5 * p.mass[i] * speed2;
+      if (classify(p, limits, static_cast<std::size_t>(i)) != ScanFailure::None) {
+        bad = std::min(bad, i);
+      }
     }
+    block_energy[static_cast<std::size_t>(b)] = energy;
   }
-  // Kinetic energy summed in a fixed order so it does not depend on the thread count.
   double ke = 0.0;
-  for (long i = 0; i < n; ++i) ke += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+  for (double e : block_energy) ke += e;
   s.max_speed = std::sqrt(v2);
   s.max_acceleration = std::sqrt(a2);
   s.max_sound_speed = c;

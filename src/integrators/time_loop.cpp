@@ -72,20 +72,13 @@ void TimeLoop::neighbour_search() {
   boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
 }
 
-void TimeLoop::compute_forces(StepContext& ctx) {
-  {
-    ScopedTimer timer(timers_[integration_timer_]);
-    for_each_particle(particles_.soil_count(),
-                      [&](std::size_t i) { particles_.acceleration[i].setZero(); });
-  }
-  run_phase(Phase::Forces, ctx);
-}
-
 void TimeLoop::initialise() {
   neighbour_search();
   StepContext ctx = context(0.0);
   run_phase(Phase::Prepare, ctx);
-  compute_forces(ctx);
+  for_each_particle(particles_.soil_count(),
+                    [&](std::size_t i) { particles_.acceleration[i].setZero(); });
+  run_phase(Phase::Forces, ctx);
   ScopedTimer timer(timers_[integration_timer_]);
   scan_ = scan_particles(particles_, &scan_limits_);
   reference_dt_ = stable_time_step(scan_, kernel_->smoothing_length(), cfl_);
@@ -118,8 +111,11 @@ void TimeLoop::step(double max_dt) {
   {
     ScopedTimer timer(timers_[integration_timer_]);
     dt = std::min(stable_time_step(scan_, h, cfl_), max_dt);
+    // The first half kick uses the accelerations of the last step for the last time: they
+    // are cleared here, with the rates, for this step's Forces phase to accumulate into.
     const double max_speed2 = max_over_particles(p.soil_count(), [&](std::size_t i) {
       p.velocity[i] += 0.5 * dt * p.acceleration[i];
+      p.acceleration[i].setZero();
       p.position[i] += dt * p.velocity[i];
       p.density_rate[i] = 0.0;
       p.strain_rate[i].setZero();
@@ -139,7 +135,7 @@ void TimeLoop::step(double max_dt) {
   run_phase(Phase::Prepare, ctx);
   run_phase(Phase::Rates, ctx);
   update_stress_and_density(dt);
-  compute_forces(ctx);
+  run_phase(Phase::Forces, ctx);
   {
     ScopedTimer timer(timers_[integration_timer_]);
     for_each_particle(p.soil_count(),

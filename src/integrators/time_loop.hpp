@@ -69,7 +69,6 @@ class TimeLoop {
   void run_phase(Phase phase, StepContext& ctx);
   void neighbour_search();
   void update_stress_and_density(double dt);
-  void compute_forces(StepContext& ctx);
   StepContext context(double dt);
 
   ParticleSet& particles_;
