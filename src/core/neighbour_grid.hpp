@@ -61,10 +61,11 @@ class CellGrid {
 
 // One pair (i, j) of a row of particle i. The gradient is stored as the scalar F_ij with
 // ∇_i W_ij = x_ij F_ij, F_ij = (dW/dr)/r (0 at r = 0), in single precision: 8 bytes a pair
-// (16 with F in double, 32 for the gradient vector). Every pair loop of a step streams these entries, and
-// beyond the cache their size sets the loops' speed. F_ij is rounded once, to a relative 6e-8,
-// far below the kernel's discretisation error; F_ij and F_ji round alike (same r), so the pair
-// forces stay equal and opposite. The effects, which read x_j anyway, form x_ij F_ij in double.
+// (16 with F in double, 32 for the gradient vector). Every pair loop of a step streams these
+// entries, and beyond the cache their size sets the loops' speed. F_ij is rounded once, to a
+// relative 6e-8, far below the kernel's discretisation error; F_ij and F_ji round alike (same
+// r), so the pair forces stay equal and opposite. The effects, which read x_j anyway, form
+// x_ij F_ij in double.
 struct NeighbourEntry {
   int j;
   float grad_factor;  // F_ij = (dW/dr)(r_ij) / r_ij
@@ -90,6 +91,10 @@ class NeighbourRows {
     return {entries_.data() + offsets_[i], entries_.data() + ends_[i]};
   }
   std::size_t begin_index(std::size_t i) const { return offsets_[i]; }
+  // Loops over the rows fetch the row this many particles ahead: beyond the cache the hardware
+  // prefetcher alone left them waiting on the rows (320k particles: 378 → about 320 ns a
+  // particle-step).
+  static constexpr std::size_t kPrefetchAhead = 32;
   // Asks for the first three cache lines of row i (24 entries, a typical row) ahead of use.
   void prefetch_row(std::size_t i) const {
     const NeighbourEntry* first = entries_.data() + offsets_[i];

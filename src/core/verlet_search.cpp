@@ -123,11 +123,11 @@ void VerletNeighbourSearch::refresh_rows(const ParticleSet& p, const Kernel& ker
     int partner[kBatch];
     double r2[kBatch], r[kBatch], w[kBatch], dwdr[kBatch];  // dwdr becomes F = (dW/dr)/r
     std::size_t k = candidate_offsets[i];
-    // The candidates and the entries of the row 32 particles ahead are fetched now (for
-    // writing, the entries): beyond the cache the hardware prefetcher alone does not keep up.
-    constexpr long kRowsAhead = 32;
-    if (i + kRowsAhead < n) {
-      const std::size_t ahead = candidate_offsets[i + kRowsAhead];
+    // The candidates and the entries (for writing) of the row ahead are fetched now, as the
+    // pair loops do (NeighbourRows::kPrefetchAhead).
+    constexpr auto kAhead = static_cast<long>(NeighbourRows::kPrefetchAhead);
+    if (i + kAhead < n) {
+      const std::size_t ahead = candidate_offsets[i + kAhead];
       for (std::size_t c = 0; c < 32; c += 16) __builtin_prefetch(candidate_partners + ahead + c);
       for (std::size_t c = 0; c < 32; c += 8) __builtin_prefetch(entries + ahead + c, 1);
     }

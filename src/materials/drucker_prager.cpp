@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "materials/linear_elastic.hpp"
 
 namespace sphwall {
 
@@ -22,7 +23,23 @@ double plane_strain_denominator(double friction_angle) {
   return std::sqrt(9.0 + 12.0 * tan_phi * tan_phi);
 }
 
+// s = σ − ⅓ I1 I.
+StressComponents deviator_of(const StressComponents& c) {
+  const double mean = c.trace() / 3.0;
+  return {c.xx - mean, c.yy - mean, c.xy, c.zz - mean};
+}
+
+// √J2, J2 = ½ s:s with the shear counted twice (s_xy and s_yx).
+double root_j2_of(const StressComponents& s) {
+  return std::sqrt(0.5 * (s.xx * s.xx + s.yy * s.yy + 2.0 * s.xy * s.xy + s.zz * s.zz));
+}
+
 }  // namespace
+
+double drucker_prager_yield(const Stress& stress, double alpha_phi, double k_c) {
+  const StressComponents c = components(stress);
+  return root_j2_of(deviator_of(c)) + alpha_phi * c.trace() - k_c;
+}
 
 DruckerPrager::DruckerPrager(double density, ElasticModuli moduli, double friction_angle_rad,
                              double cohesion_pa, double dilatancy_angle_rad)
@@ -35,40 +52,6 @@ DruckerPrager::DruckerPrager(double density, ElasticModuli moduli, double fricti
       sin_dilatancy_(std::sin(dilatancy_angle_rad)) {}
 
 double DruckerPrager::wave_speed() const { return std::sqrt(moduli_.p_wave() / density_); }
-
-// The update works on the four independent components of the symmetric plane-strain stress as
-// scalars: it runs once per particle and step, and Eigen's 2×2 temporaries would make round
-// trips through memory between the steps below.
-namespace {
-
-using Components = StressComponents;
-
-Components components(const Stress& s) { return {s.plane(0, 0), s.plane(1, 1), s.plane(0, 1), s.zz}; }
-
-Stress to_stress(const Components& c) {
-  Stress s;
-  s.plane << c.xx, c.xy, c.xy, c.yy;
-  s.zz = c.zz;
-  return s;
-}
-
-// s = σ − ⅓ I1 I.
-Components deviator_of(const Components& c) {
-  const double mean = c.trace() / 3.0;
-  return {c.xx - mean, c.yy - mean, c.xy, c.zz - mean};
-}
-
-// √J2, J2 = ½ s:s with the shear counted twice (s_xy and s_yx).
-double root_j2_of(const Components& s) {
-  return std::sqrt(0.5 * (s.xx * s.xx + s.yy * s.yy + 2.0 * s.xy * s.xy + s.zz * s.zz));
-}
-
-}  // namespace
-
-double drucker_prager_yield(const Stress& stress, double alpha_phi, double k_c) {
-  const Components c = components(stress);
-  return root_j2_of(deviator_of(c)) + alpha_phi * c.trace() - k_c;
-}
 
 double DruckerPrager::plastic_multiplier_rate(double i1, double root_j2, double s_dot_rate,
                                               double volumetric_rate) const {
@@ -90,21 +73,15 @@ Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, doub
                              MaterialState& state) const {
   const double G = shear_;
   const double K = bulk_;
-  const Components sigma = components(stress);
+  const StressComponents sigma = components(stress);
   const double exx = strain_rate(0, 0), eyy = strain_rate(1, 1), exy = strain_rate(0, 1);
   const double volumetric = exx + eyy;  // tr(ε̇), ε̇zz = 0
-
-  // Elastic part (physics.md §4): Jaumann rotation σ·ω̇ᵀ + ω̇·σ with ω̇ = [[0, ω], [−ω, 0]],
-  // plus 2G ė + K tr(ε̇) I, ė = ε̇ − ⅓ tr(ε̇) I (ė_zz = −⅓ tr(ε̇)).
-  const double third = volumetric / 3.0;
-  Components rate{2.0 * spin * sigma.xy + 2.0 * G * (exx - third) + K * volumetric,
-                  -2.0 * spin * sigma.xy + 2.0 * G * (eyy - third) + K * volumetric,
-                  spin * (sigma.yy - sigma.xx) + 2.0 * G * exy,
-                  2.0 * G * (-third) + K * volumetric};
+  // Elastic part: Jaumann rotation + 2G ė + K tr(ε̇) I.
+  StressComponents rate = elastic_stress_rate(sigma, strain_rate, spin, G, K);
 
   // Plastic corrector −λ̇ [9K sinψ I + (G/√J2) s] (physics.md §4). I is the 3D identity, so the
   // correction acts on σzz as well. s:ε̇ runs over the in-plane block only (ε̇zz = 0).
-  const Components s = deviator_of(sigma);
+  const StressComponents s = deviator_of(sigma);
   const double root_j2 = root_j2_of(s);
   const double s_dot_rate = s.xx * exx + s.yy * eyy + 2.0 * s.xy * exy;
   const double multiplier_rate =
@@ -119,12 +96,13 @@ Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, doub
     state.plastic_strain += dt * multiplier_rate;
   }
 
-  const Components trial{sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
-                         sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz};
+  const StressComponents trial{sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
+                               sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz};
   return to_stress(return_to_yield_surface(trial, state));
 }
 
-Components DruckerPrager::return_to_yield_surface(Components c, MaterialState& state) const {
+StressComponents DruckerPrager::return_to_yield_surface(StressComponents c,
+                                                        MaterialState& state) const {
   // (1) Tension cracking (Bui 2008, physics.md §4): beyond the apex, −α_φ I1 + k_c < 0, shift the
   // normal stresses by ⅓ (I1 − k_c/α_φ) so that I1 = k_c/α_φ. The apex is at infinity for φ = 0.
   if (alpha_phi_ > 0.0 && -alpha_phi_ * c.trace() + k_c_ < 0.0) {
@@ -137,7 +115,7 @@ Components DruckerPrager::return_to_yield_surface(Components c, MaterialState& s
   // (2) Stress scaling (Bui 2008, physics.md §4): if √J2 exceeds the surface radius −α_φ I1 + k_c,
   // scale the deviator s ← r s, r = (−α_φ I1 + k_c)/√J2, keeping the mean stress. After cracking
   // the radius is zero (up to round-off, hence the clamp r ≥ 0), so the deviator vanishes.
-  const Components s = deviator_of(c);
+  const StressComponents s = deviator_of(c);
   const double root_j2 = root_j2_of(s);
   const double radius = -alpha_phi_ * c.trace() + k_c_;
   if (root_j2 > 0.0 && radius < root_j2) {

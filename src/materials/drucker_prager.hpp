@@ -7,12 +7,6 @@
 
 namespace sphwall {
 
-// The four independent components of a symmetric plane-strain stress (or of its deviator).
-struct StressComponents {
-  double xx, yy, xy, zz;
-  double trace() const { return xx + yy + zz; }  // I1
-};
-
 class DruckerPrager final : public Material {
  public:
   DruckerPrager(double density, ElasticModuli moduli, double friction_angle_rad, double cohesion_pa,

@@ -11,12 +11,10 @@ double LinearElastic::wave_speed() const { return std::sqrt(moduli_.p_wave() / d
 
 Stress LinearElastic::update(const Stress& stress, const Mat2& strain_rate, double spin, double dt,
                              MaterialState&) const {
-  double rate_zz = 0.0;
-  const Mat2 rate = elastic_stress_rate(stress, strain_rate, spin, shear_, bulk_, rate_zz);
-  Stress out;
-  out.plane = stress.plane + dt * rate;
-  out.zz = stress.zz + dt * rate_zz;
-  return out;
+  const StressComponents sigma = components(stress);
+  const StressComponents rate = elastic_stress_rate(sigma, strain_rate, spin, shear_, bulk_);
+  return to_stress({sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy, sigma.xy + dt * rate.xy,
+                    sigma.zz + dt * rate.zz});
 }
 
 }  // namespace sphwall

@@ -21,17 +21,18 @@ class LinearElastic final : public Material {
   double bulk_;   // K
 };
 
-// Elastic trial rate shared with the plastic models: 2G ė + K tr(ε̇) I plus rotation, with
-// shear modulus G and bulk modulus K; returns the in-plane rate and writes the out-of-plane one
-// (ε̇zz = 0 in plane strain). Inline: it runs once per particle and step.
-inline Mat2 elastic_stress_rate(const Stress& stress, const Mat2& strain_rate, double spin,
-                                double G, double K, double& rate_zz) {
-  const double volumetric = strain_rate.trace();  // ε̇zz = 0
-  // Deviatoric strain rate ė = ε̇ − ⅓ tr(ε̇) I, its zz entry is −⅓ tr(ε̇).
-  const Mat2 deviatoric = strain_rate - (volumetric / 3.0) * Mat2::Identity();
-  rate_zz = 2.0 * G * (-volumetric / 3.0) + K * volumetric;
-  return jaumann_rotation(stress.plane, spin) + 2.0 * G * deviatoric +
-         K * volumetric * Mat2::Identity();
+// Elastic trial rate shared with the plastic models (physics.md §4): the Jaumann rotation
+// σ·ω̇ᵀ + ω̇·σ with ω̇ = [[0, ω], [−ω, 0]] (σzz does not rotate in plane strain), plus
+// 2G ė + K tr(ε̇) I with ė = ε̇ − ⅓ tr(ε̇) I; ε̇zz = 0, so ė_zz = −⅓ tr(ε̇). G is the shear
+// and K the bulk modulus.
+inline StressComponents elastic_stress_rate(const StressComponents& sigma, const Mat2& strain_rate,
+                                            double spin, double G, double K) {
+  const double exx = strain_rate(0, 0), eyy = strain_rate(1, 1), exy = strain_rate(0, 1);
+  const double volumetric = exx + eyy;
+  const double third = volumetric / 3.0;
+  return {2.0 * spin * sigma.xy + 2.0 * G * (exx - third) + K * volumetric,
+          -2.0 * spin * sigma.xy + 2.0 * G * (eyy - third) + K * volumetric,
+          spin * (sigma.yy - sigma.xx) + 2.0 * G * exy, 2.0 * G * (-third) + K * volumetric};
 }
 
 }  // namespace sphwall

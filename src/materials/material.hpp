@@ -38,13 +38,23 @@ struct ElasticModuli {
   double p_wave() const { return bulk() + 4.0 * shear() / 3.0; }  // constrained modulus
 };
 
-// Jaumann co-rotational term σ·ω̇ᵀ + ω̇·σ for the in-plane block (physics.md §4), with
-// ω̇ = [[0, spin], [−spin, 0]]; σzz does not rotate in plane strain.
-// Inline: it runs once per particle and step, inside the materials' updates.
-inline Mat2 jaumann_rotation(const Mat2& sigma, double spin) {
-  Mat2 omega;
-  omega << 0.0, spin, -spin, 0.0;
-  return sigma * omega.transpose() + omega * sigma;
+// The four independent components of a symmetric plane-strain stress (or of a rate or
+// deviator of one) as scalars: the materials' updates run once per particle and step, and
+// Eigen's 2×2 temporaries would make round trips through memory between their steps.
+struct StressComponents {
+  double xx, yy, xy, zz;
+  double trace() const { return xx + yy + zz; }  // I1
+};
+
+inline StressComponents components(const Stress& s) {
+  return {s.plane(0, 0), s.plane(1, 1), s.plane(0, 1), s.zz};
+}
+
+inline Stress to_stress(const StressComponents& c) {
+  Stress s;
+  s.plane << c.xx, c.xy, c.xy, c.yy;
+  s.zz = c.zz;
+  return s;
 }
 
 // Builds the model the spec names; throws std::invalid_argument for an unknown model.

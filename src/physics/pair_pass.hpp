@@ -38,9 +38,12 @@ template <class First, class Second = NoPairTerm>
 class PairPass final : public Effect {
  public:
   PairPass(Phase phase, First first, Second second = {})
-      : phase_(phase), first_(std::move(first)), second_(std::move(second)),
-        name_(Second::kName.empty() ? std::string(First::kName)
-                                    : std::string(First::kName) + "+" + std::string(Second::kName)) {}
+      : phase_(phase),
+        first_(std::move(first)),
+        second_(std::move(second)),
+        name_(Second::kName.empty()
+                  ? std::string(First::kName)
+                  : std::string(First::kName) + "+" + std::string(Second::kName)) {}
   std::string_view name() const override { return name_; }
   bool uses(Phase p) const override { return p == phase_; }
   void add_rates(StepContext& ctx) override { run(ctx); }
@@ -55,7 +58,8 @@ class PairPass final : public Effect {
     const NeighbourRows& boundary = ctx.neighbours.boundary;
     const std::size_t n = p.soil_count();
     for_each_particle(n, [&](std::size_t i) {
-      if (i + kRowsAhead < n) inner.prefetch_row(i + kRowsAhead);
+      if (i + NeighbourRows::kPrefetchAhead < n)
+        inner.prefetch_row(i + NeighbourRows::kPrefetchAhead);
       auto a = first_.row(ctx, i);
       auto b = second_.row(ctx, i);
       const Vec2 xi = p.position[i];
@@ -78,9 +82,6 @@ class PairPass final : public Effect {
     });
   }
 
-  // The rows are fetched this many particles ahead: beyond the cache, the hardware prefetcher
-  // alone left each pass waiting on them (320k particles: 378 → about 320 ns a particle-step).
-  static constexpr std::size_t kRowsAhead = 32;
   Phase phase_;
   First first_;
   Second second_;
