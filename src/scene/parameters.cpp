@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <sstream>
 
 #include "core/kernel.hpp"
 #include "physics/effect_names.hpp"
@@ -266,10 +265,13 @@ ParameterTable::ParameterTable() {
 }
 
 std::vector<std::string> split_key(const std::string& key) {
+  // Every part, empty ones too: a quoted empty key ("" = 1) is one empty part, never none.
   std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(key);
-  while (std::getline(in, part, '.')) parts.push_back(part);
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1) {
+    parts.push_back(key.substr(start, dot - start));
+  }
+  parts.push_back(key.substr(start));
   return parts;
 }
 
