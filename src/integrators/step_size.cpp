@@ -58,9 +58,10 @@ std::string describe(const ParticleSet& p, const ScanLimits* l, std::size_t i, S
   return {};
 }
 
-}  // namespace
-
-ParticleScan scan_particles(const ParticleSet& p, const ScanLimits* limits) {
+// The scan over all soil particles; before_reading(i) runs first on each (the final half kick,
+// or nothing).
+template <class BeforeReading>
+ParticleScan scan(const ParticleSet& p, const ScanLimits* limits, BeforeReading before_reading) {
   ParticleScan s;
   const long n = static_cast<long>(p.soil_count());
   double v2 = 0.0, a2 = 0.0, c = 0.0;
@@ -76,6 +77,7 @@ ParticleScan scan_particles(const ParticleSet& p, const ScanLimits* limits) {
   for (long b = 0; b < blocks; ++b) {
     double energy = 0.0;
     for (long i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+      before_reading(static_cast<std::size_t>(i));
       const double speed2 = p.velocity[i].squaredNorm();
       v2 = std::max(v2, speed2);
       a2 = std::max(a2, p.acceleration[i].squaredNorm());
@@ -100,6 +102,16 @@ ParticleScan scan_particles(const ParticleSet& p, const ScanLimits* limits) {
     s.bad_quantity = describe(p, limits, i, s.failure);
   }
   return s;
+}
+
+}  // namespace
+
+ParticleScan scan_particles(const ParticleSet& p, const ScanLimits* limits) {
+  return scan(p, limits, [](std::size_t) {});
+}
+
+ParticleScan kick_and_scan(ParticleSet& p, double half_dt, const ScanLimits* limits) {
+  return scan(p, limits, [&](std::size_t i) { p.velocity[i] += half_dt * p.acceleration[i]; });
 }
 
 double stable_time_step(const ParticleScan& scan, double h, double cfl) {

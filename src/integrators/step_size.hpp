@@ -36,6 +36,9 @@ struct ParticleScan {
 
 // Without limits only non-finite values are checked.
 ParticleScan scan_particles(const ParticleSet& particles, const ScanLimits* limits = nullptr);
+// The last half kick of a step, v += (Δt/2) a (physics.md §8, kick–drift–kick), in the same
+// pass as the scan: each particle is kicked, then scanned.
+ParticleScan kick_and_scan(ParticleSet& particles, double half_dt, const ScanLimits* limits);
 
 double stable_time_step(const ParticleScan& scan, double h, double cfl);
 

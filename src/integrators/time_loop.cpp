@@ -76,8 +76,6 @@ void TimeLoop::initialise() {
   neighbour_search();
   StepContext ctx = context(0.0);
   run_phase(Phase::Prepare, ctx);
-  for_each_particle(particles_.soil_count(),
-                    [&](std::size_t i) { particles_.acceleration[i].setZero(); });
   run_phase(Phase::Forces, ctx);
   ScopedTimer timer(timers_[integration_timer_]);
   scan_ = scan_particles(particles_, &scan_limits_);
@@ -111,15 +109,11 @@ void TimeLoop::step(double max_dt) {
   {
     ScopedTimer timer(timers_[integration_timer_]);
     dt = std::min(stable_time_step(scan_, h, cfl_), max_dt);
-    // The first half kick uses the accelerations of the last step for the last time: they
-    // are cleared here, with the rates, for this step's Forces phase to accumulate into.
+    // Nothing clears the rates and accelerations: the core pair passes set them (effect.hpp,
+    // Phase), which saves a stream of writes over every soil particle.
     const double max_speed2 = max_over_particles(p.soil_count(), [&](std::size_t i) {
       p.velocity[i] += 0.5 * dt * p.acceleration[i];
-      p.acceleration[i].setZero();
       p.position[i] += dt * p.velocity[i];
-      p.density_rate[i] = 0.0;
-      p.strain_rate[i].setZero();
-      p.spin[i] = 0.0;
       return p.velocity[i].squaredNorm();
     });
     search_.add_soil_travel(dt * std::sqrt(max_speed2));
@@ -136,15 +130,12 @@ void TimeLoop::step(double max_dt) {
   run_phase(Phase::Rates, ctx);
   update_stress_and_density(dt);
   run_phase(Phase::Forces, ctx);
-  {
-    ScopedTimer timer(timers_[integration_timer_]);
-    for_each_particle(p.soil_count(),
-                      [&](std::size_t i) { p.velocity[i] += 0.5 * dt * p.acceleration[i]; });
-  }
+  // The bodies' half kick reads only their own forces, so the soil's can follow it, in the
+  // scan's pass.
   run_phase(Phase::Kick, ctx);
   {
     ScopedTimer timer(timers_[integration_timer_]);
-    scan_ = scan_particles(p, &scan_limits_);
+    scan_ = kick_and_scan(p, 0.5 * dt, &scan_limits_);
   }
   ++steps_;
   last_dt_ = dt;

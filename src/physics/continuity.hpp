@@ -21,7 +21,7 @@ class Continuity {
     void boundary(int, std::size_t k, const Vec2&, const Vec2& grad) {
       rate_ += p_.mass[i_] * (vi_ - dummy_velocity_[k]).dot(grad);
     }
-    void finish() { p_.density_rate[i_] += rate_; }
+    void finish() { p_.density_rate[i_] = rate_; }  // sets it (effect.hpp, Phase)
 
    private:
     ParticleSet& p_;

@@ -19,9 +19,12 @@ enum class Phase {
   Kick,     // with the soil's half-step velocity updates (rigid bodies)
   Drift,    // with the soil's position update, before the neighbour search (rigid bodies)
   Prepare,  // after the neighbour search, before any rate (e.g. dummy velocities per pair)
-  Rates,    // accumulate density rate, strain rate and spin
-  Forces,   // accumulate accelerations
+  Rates,    // density rate, strain rate and spin
+  Forces,   // accelerations
 };
+// The core pair pass of a phase runs first in it (effect_registry.cpp) and sets the soil's
+// rates (Rates) or accelerations (Forces); every later effect of the phase adds to them. So
+// nothing clears them beforehand.
 
 // What an effect sees during a step. Nothing here is global: the integrator builds it.
 struct StepContext {

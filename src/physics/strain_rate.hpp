@@ -30,8 +30,8 @@ class StrainRate {
     void finish() {
       Mat2 rate;
       rate << lxx_, 0.5 * (lxy_ + lyx_), 0.5 * (lxy_ + lyx_), lyy_;
-      p_.strain_rate[i_] += rate;
-      p_.spin[i_] += 0.5 * (lxy_ - lyx_);
+      p_.strain_rate[i_] = rate;  // sets them (effect.hpp, Phase)
+      p_.spin[i_] = 0.5 * (lxy_ - lyx_);
     }
 
    private:

@@ -27,7 +27,7 @@ class StressDivergence {
       const std::size_t b = static_cast<std::size_t>(j) - p_.soil_count();
       add(p_.mass[i_], dummy_stress(si_, p_.boundary_reflection[b], p_.boundary_slip[b]), grad);
     }
-    void finish() { p_.acceleration[i_] += Vec2(ax_, ay_); }
+    void finish() { p_.acceleration[i_] = Vec2(ax_, ay_); }  // sets it (effect.hpp, Phase)
 
    private:
     void add(double mass, const Mat2& sj, const Vec2& grad) {
