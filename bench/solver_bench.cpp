@@ -1,7 +1,8 @@
 // Solver throughput benchmark (not a test): the column collapse of Bui et al. (2008) at several
 // particle counts and thread counts, each case in a child process of its own (so that its peak
-// memory is its own), repeated and the best repeat kept. Writes a self-describing JSON file and
-// prints a markdown table. Throughput = soil particles × time steps ÷ wall seconds of the steps.
+// memory is its own), repeated in rounds (every case once a round) and the best repeat kept.
+// Writes a self-describing JSON file and prints a markdown table.
+// Throughput = soil particles × time steps ÷ wall seconds of the steps.
 //
 //   solver_bench [--out FILE] [--scene SCENE] [--particles 5000,20000,...] [--threads 1,2]
 //                [--particle-steps N] [--repeats R] [--set key=value]...
@@ -166,45 +167,58 @@ int main(int argc, char** argv) {
     std::cerr << "solver_bench: " << e.what() << "\n";
     return 2;
   }
-  json cases = json::array();
+  // The repeats run in rounds, each round every case once, so that a slow spell of the host
+  // falls on every size alike rather than on one case's repeats.
+  struct Record {
+    SolverCase spec;
+    json repeats = json::array();
+    json best;
+    double rss = 0.0;            // peak RSS when the steps ended (the case's own arrays)
+    long process_rss_kb = 0;     // peak RSS of the whole child, the timing alone included
+    std::vector<double> cpu_ns;  // per round
+  };
+  std::vector<Record> records;
   for (std::size_t n : o.particles) {
     const double dx = std::sqrt(o.column_area / static_cast<double>(n));
     const auto steps = static_cast<std::size_t>(
         std::clamp(o.particle_steps / static_cast<double>(n), 20.0, 2000.0));
-    for (int threads : o.threads) {
-      SolverCase c{o.scene, dx, steps, threads, o.overrides};
-      json repeats = json::array();
-      json best;
-      double rss = 0.0;       // peak RSS when the steps ended (the case's own arrays)
-      long process_rss_kb = 0;  // peak RSS of the whole child, the timing alone included
-      for (int r = 0; r < o.repeats; ++r) {
-        const ChildResult child = run_in_child(c);
-        if (child.figures.contains("error")) {
-          std::cerr << "solver_bench: " << child.figures["error"].get<std::string>() << "\n";
-          return 1;
-        }
-        rss = std::max(rss, child.figures["peak_rss_bytes"].get<double>());
-        process_rss_kb = std::max(process_rss_kb, child.max_rss_kb);
-        const double pss = child.figures["particle_steps_per_second"];
-        repeats.push_back({{"particle_steps_per_second", pss},
-                           {"loop_seconds", child.figures["loop_seconds"]},
-                           {"loop_cpu_seconds", child.figures["loop_cpu_seconds"]},
-                           {"process_cpu_seconds", child.process_cpu_seconds}});
-        if (best.is_null() || pss > best["particle_steps_per_second"].get<double>()) {
-          best = child.figures;
-        }
+    for (int threads : o.threads) records.push_back({{o.scene, dx, steps, threads, o.overrides}});
+  }
+  for (int r = 0; r < o.repeats; ++r) {
+    for (Record& rec : records) {
+      const ChildResult child = run_in_child(rec.spec);
+      if (child.figures.contains("error")) {
+        std::cerr << "solver_bench: " << child.figures["error"].get<std::string>() << "\n";
+        return 1;
       }
-      cases.push_back({{"best", best},
-                       {"repeats", repeats},
-                       {"peak_rss_bytes", rss},
-                       {"process_peak_rss_bytes", 1024.0 * static_cast<double>(process_rss_kb)},
-                       {"peak_rss_bytes_per_particle",
-                        rss / static_cast<double>(best["soil_particles"].get<std::size_t>() +
-                                                  best["boundary_particles"].get<std::size_t>())}});
-      std::cerr << fmt::format("  {} particles, {} thread(s): {:.3g} M particle-steps/s\n",
-                               best["soil_particles"].get<std::size_t>(), threads,
-                               best["particle_steps_per_second"].get<double>() / 1e6);
+      rec.rss = std::max(rec.rss, child.figures["peak_rss_bytes"].get<double>());
+      rec.process_rss_kb = std::max(rec.process_rss_kb, child.max_rss_kb);
+      const double pss = child.figures["particle_steps_per_second"];
+      rec.cpu_ns.push_back(child.figures["cpu_ns_per_particle_step"]);
+      rec.repeats.push_back({{"round", r + 1},
+                             {"particle_steps_per_second", pss},
+                             {"cpu_ns_per_particle_step", rec.cpu_ns.back()},
+                             {"loop_seconds", child.figures["loop_seconds"]},
+                             {"loop_cpu_seconds", child.figures["loop_cpu_seconds"]},
+                             {"process_cpu_seconds", child.process_cpu_seconds}});
+      if (rec.best.is_null() || pss > rec.best["particle_steps_per_second"].get<double>()) {
+        rec.best = child.figures;
+      }
+      std::cerr << fmt::format(
+          "  round {}: {} particles, {} thread(s): {:.3g} M particle-steps/s\n", r + 1,
+          child.figures["soil_particles"].get<std::size_t>(), rec.spec.threads, pss / 1e6);
     }
+  }
+  json cases = json::array();
+  for (const Record& rec : records) {
+    cases.push_back(
+        {{"best", rec.best},
+         {"repeats", rec.repeats},
+         {"peak_rss_bytes", rec.rss},
+         {"process_peak_rss_bytes", 1024.0 * static_cast<double>(rec.process_rss_kb)},
+         {"peak_rss_bytes_per_particle",
+          rec.rss / static_cast<double>(rec.best["soil_particles"].get<std::size_t>() +
+                                        rec.best["boundary_particles"].get<std::size_t>())}});
   }
   // Cost per particle-step across sizes (one thread: CPU time, insensitive to the scheduler)
   // and the memory a further particle costs (peak RSS slope between the two largest cases).
@@ -214,7 +228,25 @@ int main(int argc, char** argv) {
     const double ns = c["best"]["cpu_ns_per_particle_step"];
     lo = std::min(lo, ns), hi = std::max(hi, ns);
   }
+  // The same ratio within each round (cases run minutes apart at most): its spread says how
+  // much of the ratio of the best repeats is the host's noise.
+  std::vector<double> round_ratios;
+  for (int r = 0; r < o.repeats; ++r) {
+    double round_lo = 1e300, round_hi = 0.0;
+    for (const Record& rec : records) {
+      if (rec.spec.threads != o.threads.front()) continue;
+      round_lo = std::min(round_lo, rec.cpu_ns[r]), round_hi = std::max(round_hi, rec.cpu_ns[r]);
+    }
+    round_ratios.push_back(round_hi / round_lo);
+  }
+  std::vector<double> sorted = round_ratios;
+  std::sort(sorted.begin(), sorted.end());
+  const double median_ratio =
+      sorted.size() % 2 ? sorted[sorted.size() / 2]
+                        : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
   json summary = {{"cpu_cost_max_over_min_across_sizes", hi / lo},
+                  {"cpu_cost_ratio_per_round", round_ratios},
+                  {"cpu_cost_ratio_median_of_rounds", median_ratio},
                   {"threads_of_that_ratio", o.threads.front()}};
   if (cases.size() >= 2 * o.threads.size() && o.particles.size() >= 2) {
     const auto& a = cases[cases.size() - 2 * o.threads.size()];
@@ -253,9 +285,14 @@ int main(int argc, char** argv) {
       break;
     }
   }
-  std::cout << fmt::format("CPU cost per particle-step, largest / smallest over sizes ({} "
-                           "thread): {:.2f}\n",
-                           o.threads.front(), hi / lo);
+  std::string per_round;
+  for (double q : round_ratios)
+    per_round += fmt::format("{}{:.2f}", per_round.empty() ? "" : ", ", q);
+  std::cout << fmt::format(
+      "CPU cost per particle-step, largest / smallest over sizes ({} "
+      "thread): {:.2f} from the best repeats; within each round {} "
+      "(median {:.2f})\n",
+      o.threads.front(), hi / lo, per_round, median_ratio);
   if (summary.contains("marginal_rss_bytes_per_particle")) {
     std::cout << fmt::format("Peak memory a further particle costs (RSS slope): {:.0f} bytes\n",
                              summary["marginal_rss_bytes_per_particle"].get<double>());

@@ -77,6 +77,8 @@ nlohmann::json run_solver_case(const SolverCase& c) {
   const auto loop_owner = make_time_loop(scene, particles, std::move(materials), bodies);
   TimeLoop& loop = *loop_owner;
   loop.initialise();
+  // The timers count the steps only: the first search and forces of initialise() are set up.
+  const std::vector<PhaseTimer> at_start = loop.timers();
   const double cpu_start = process_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t s = 0; s < c.steps; ++s) loop.step(scene.end_time);
@@ -88,9 +90,14 @@ nlohmann::json run_solver_case(const SolverCase& c) {
   const double soil = static_cast<double>(particles.soil_count());
   const double particle_steps = soil * static_cast<double>(c.steps);
   nlohmann::json effects = nlohmann::json::array();
+  std::vector<PhaseTimer> in_steps = loop.timers();
   double timed = 0.0;
-  for (const auto& t : loop.timers()) timed += t.seconds;
-  for (const auto& t : loop.timers()) {
+  for (std::size_t k = 0; k < in_steps.size(); ++k) {
+    in_steps[k].seconds -= at_start[k].seconds;
+    in_steps[k].calls -= at_start[k].calls;
+    timed += in_steps[k].seconds;
+  }
+  for (const auto& t : in_steps) {
     effects.push_back({{"name", t.name},
                        {"seconds", t.seconds},
                        {"calls", t.calls},
