@@ -15,6 +15,7 @@ add_executable(unit_tests
   test_output_files.cpp
   test_rigid_wall.cpp
   test_scene_loader.cpp
+  test_time_loop.cpp
 )
 target_link_libraries(unit_tests PRIVATE sphwall_solver GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS})

@@ -51,9 +51,10 @@ TEST(EffectsByScene, WallRunsOnlyWhenTheSceneHasOne) {
   const auto without = run_scene("backfill_no_wall.toml", "effects_without_wall");
   EXPECT_FALSE(has_effect(without, "rigid_wall"));
   EXPECT_FALSE(without.contains("wall"));
-  // The rest is the same in both. The pair sums run as one pass a phase (pair_pass.hpp).
-  expect_called_every_step(with_wall, "continuity+strain_rate", 1, 0);
-  expect_called_every_step(without, "continuity+strain_rate", 1, 0);
+  // The rest is the same in both. The pair sums run as one pass a phase (pair_pass.hpp), the
+  // stress update inside the rates pass.
+  expect_called_every_step(with_wall, "continuity+strain_rate+stress_update", 1, 0);
+  expect_called_every_step(without, "continuity+strain_rate+stress_update", 1, 0);
   for (const auto* name : {"stress_divergence+artificial_viscosity", "gravity"}) {
     expect_called_every_step(with_wall, name, 1, 1);
     expect_called_every_step(without, name, 1, 1);
@@ -93,12 +94,12 @@ TEST(EffectsByScene, ArtificialStressOnlyWithCohesionOrWhenListed) {
   expect_called_every_step(listed, "artificial_stress", 1, 1);
 }
 
-// With sph.fused_pair_passes = false each pair sum is a pass and a timer of its own. The
-// results are those of the fused passes up to the order in which the accelerations are added:
-// the kinetic energy agrees to round-off until, late in the run, a threshold of the contact or
-// plasticity model is crossed a step apart in the two runs (here near t = 0.018 s), after which
-// the two differ at the 1e-6 level. So: 1e-9 over the first 0.015 s, 1e-4 over the whole run
-// (a missing or wrong pair term changes the kinetic energy by far more).
+// With sph.fused_pair_passes = false each pair sum, and the stress update, is a pass and a
+// timer of its own. The results are those of the fused passes up to the order in which the
+// accelerations are added: the kinetic energy agrees to round-off until, late in the run, a
+// threshold of the contact or plasticity model is crossed a step apart in the two runs (here
+// near t = 0.018 s), after which the two differ at the 1e-6 level. So: 1e-9 over the first 0.015 s,
+// 1e-4 over the whole run (a missing or wrong pair term changes the kinetic energy by far more).
 TEST(EffectsByScene, UnfusedPassesTimeEachEffectAndAgreeWithTheFusedOnes) {
   const auto fused_dir = testing::scratch_dir("effects_fused");
   const auto unfused_dir = testing::scratch_dir("effects_unfused");
@@ -117,7 +118,9 @@ TEST(EffectsByScene, UnfusedPassesTimeEachEffectAndAgreeWithTheFusedOnes) {
   for (const auto* name : {"stress_divergence", "artificial_viscosity"}) {
     expect_called_every_step(unfused, name, 1, 1);
   }
+  expect_called_every_step(unfused, "stress_update", 1, 0);  // not in the rates pass either
   EXPECT_FALSE(any_effect_mentions(unfused, "+"));
+  EXPECT_FALSE(has_effect(read_summary(fused_dir), "stress_update"));
   const auto t = testing::series_dataset(fused_dir / "series.h5", "t");
   const auto a = testing::series_dataset(fused_dir / "series.h5", "kinetic_energy");
   const auto b = testing::series_dataset(unfused_dir / "series.h5", "kinetic_energy");

@@ -13,6 +13,19 @@ void for_each_particle(std::size_t count, Body&& body) {
   for (long i = 0; i < n; ++i) body(static_cast<std::size_t>(i));
 }
 
+// Runs body(begin, end) on consecutive blocks of `block` particles, the blocks shared among
+// the threads as for_each_particle shares particles: for a pass that does a second piece of
+// work on a block while its particles are still in cache.
+template <class Body>
+void for_each_block(std::size_t count, std::size_t block, Body&& body) {
+  const long blocks = static_cast<long>((count + block - 1) / block);
+#pragma omp parallel for schedule(static)
+  for (long b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * block;
+    body(begin, begin + block < count ? begin + block : count);
+  }
+}
+
 // Runs body(i) for every particle and returns the largest value it returned (0 if none). The
 // maximum does not depend on the order of evaluation, so neither on the thread count.
 template <class Body>

@@ -15,28 +15,62 @@ namespace {
 // a fast collapse at CFL 0.2).
 constexpr double kNeighbourSkinOverH = 0.3;
 
+// Step 6 for one soil particle: ρ += Δt dρ/dt and σ ← the material's update from ε̇ and ω̇
+// (physics.md §4, Jaumann rate).
+class StressAndDensityUpdate final : public ParticleUpdate {
+ public:
+  StressAndDensityUpdate(ParticleSet& p, const std::vector<std::unique_ptr<Material>>& materials,
+                         double dt)
+      : p_(p), materials_(materials), dt_(dt) {}
+  void one(std::size_t i) const {
+    p_.density[i] += dt_ * p_.density_rate[i];
+    p_.stress[i] = materials_[p_.material_id[i]]->update(p_.stress[i], p_.strain_rate[i],
+                                                         p_.spin[i], dt_, p_.material_state[i]);
+  }
+  void operator()(std::size_t begin, std::size_t end) const override {
+    for (std::size_t i = begin; i < end; ++i) one(i);
+  }
+
+ private:
+  ParticleSet& p_;
+  const std::vector<std::unique_ptr<Material>>& materials_;
+  double dt_;
+};
+
 }  // namespace
 
 TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
                    std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel,
-                   const Box& grid_box, double cfl, ScanLimits scan_limits,
-                   HealthChecks health)
+                   const Box& grid_box, double cfl, ScanLimits scan_limits, HealthChecks health,
+                   bool stress_update_in_rates_pass)
     : particles_(particles),
       materials_(std::move(materials)),
       effects_(std::move(effects)),
       kernel_(std::move(kernel)),
-      search_(grid_box, kernel_->support_radius(), kNeighbourSkinOverH * kernel_->smoothing_length()),
+      search_(grid_box, kernel_->support_radius(),
+              kNeighbourSkinOverH * kernel_->smoothing_length()),
       cfl_(cfl),
       scan_limits_(std::move(scan_limits)),
-      health_(std::move(health)) {
-  for (const auto& e : effects_) {
+      health_(std::move(health)),
+      stress_update_effect_(effects_.size()) {
+  for (std::size_t k = 0; k < effects_.size(); ++k) {
+    if (effects_[k].effect->uses(Phase::Rates)) stress_update_effect_ = k;
+  }
+  if (stress_update_effect_ < effects_.size() &&
+      !(stress_update_in_rates_pass &&
+        effects_[stress_update_effect_].effect->takes_after_rates())) {
+    stress_update_effect_ = effects_.size();
+  }
+  for (std::size_t k = 0; k < effects_.size(); ++k) {
+    const auto& e = effects_[k];
     timers_.push_back({std::string(e.effect->name()), e.reason});
+    if (k == stress_update_effect_) timers_.back().name += "+stress_update";
     neighbours_.with_kernel_values = neighbours_.with_kernel_values || e.effect->reads_kernel_values();
   }
   neighbour_timer_ = timers_.size();
   timers_.push_back({"neighbour_search", "core"});
-  stress_timer_ = timers_.size();
-  timers_.push_back({"stress_update", "core"});
+  stress_timer_ = timers_.size();  // unused when a pass runs the stress update
+  if (stress_update_effect_ == effects_.size()) timers_.push_back({"stress_update", "core"});
   integration_timer_ = timers_.size();
   timers_.push_back({"integration", "core"});
   health_timer_ = timers_.size();
@@ -48,10 +82,12 @@ StepContext TimeLoop::context(double dt) {
 }
 
 void TimeLoop::run_phase(Phase phase, StepContext& ctx) {
+  const ParticleUpdate* after_rates = ctx.after_rates;  // for stress_update_effect_ only
   for (std::size_t k = 0; k < effects_.size(); ++k) {
     Effect& e = *effects_[k].effect;
     if (!e.uses(phase)) continue;
     ScopedTimer timer(timers_[k]);
+    ctx.after_rates = k == stress_update_effect_ ? after_rates : nullptr;
     switch (phase) {
       case Phase::Kick: e.kick(ctx, 0.5 * ctx.dt); break;
       case Phase::Drift: e.drift(ctx, ctx.dt); break;
@@ -94,12 +130,8 @@ void TimeLoop::resume(const State& state, const VerletNeighbourSearch::State& se
 
 void TimeLoop::update_stress_and_density(double dt) {
   ScopedTimer timer(timers_[stress_timer_]);
-  ParticleSet& p = particles_;
-  for_each_particle(p.soil_count(), [&](std::size_t i) {
-    p.density[i] += dt * p.density_rate[i];
-    p.stress[i] = materials_[p.material_id[i]]->update(p.stress[i], p.strain_rate[i], p.spin[i], dt,
-                                                       p.material_state[i]);
-  });
+  const StressAndDensityUpdate update(particles_, materials_, dt);
+  for_each_particle(particles_.soil_count(), [&](std::size_t i) { update.one(i); });
 }
 
 void TimeLoop::step(double max_dt) {
@@ -127,8 +159,11 @@ void TimeLoop::step(double max_dt) {
   time_ += dt;
   StepContext ctx = context(dt);
   run_phase(Phase::Prepare, ctx);
+  const StressAndDensityUpdate update(particles_, materials_, dt);
+  ctx.after_rates = &update;
   run_phase(Phase::Rates, ctx);
-  update_stress_and_density(dt);
+  ctx.after_rates = nullptr;
+  if (stress_update_effect_ == effects_.size()) update_stress_and_density(dt);
   run_phase(Phase::Forces, ctx);
   // The bodies' half kick reads only their own forces, so the soil's can follow it, in the
   // scan's pass.

@@ -4,6 +4,9 @@
 //   2. kick  v += ½Δt a                       6. ρ += Δt dρ/dt, σ ← material update
 //   3. drift x += Δt v                        7. Forces phase: a
 //   4. neighbour search, Prepare phase        8. kick  v += ½Δt a
+// Step 6 runs inside the Rates phase's pass, particle by particle, when the loop is built with
+// stress_update_in_rates_pass and the last Rates effect takes it (Effect::takes_after_rates);
+// its time is then that pass's (timer "<pass>+stress_update"), else a pass and timer of its own.
 // The neighbour search reorders the soil particles by cell when it rebuilds (verlet_search);
 // effects that keep per-particle state between steps are told through Effect::reorder_soil.
 // Rigid bodies take part in the kicks (Kick phase) and the drift (Drift phase).
@@ -30,7 +33,8 @@ class TimeLoop {
  public:
   TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
            std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel, const Box& grid_box,
-           double cfl, ScanLimits scan_limits, HealthChecks health);
+           double cfl, ScanLimits scan_limits, HealthChecks health,
+           bool stress_update_in_rates_pass = true);
 
   // Neighbours and accelerations of the initial state.
   void initialise();
@@ -62,7 +66,8 @@ class TimeLoop {
   std::size_t memory_bytes() const;
   const std::vector<ActiveEffect>& effects() const { return effects_; }
   std::vector<ActiveEffect>& effects() { return effects_; }
-  // Effect timers plus the solver's own phases (neighbour search, stress update, integration).
+  // Effect timers plus the solver's own phases (neighbour search, stress update unless a pass
+  // runs it, integration).
   const std::vector<PhaseTimer>& timers() const { return timers_; }
 
  private:
@@ -89,6 +94,8 @@ class TimeLoop {
   ParticleScan scan_;
   std::vector<PhaseTimer> timers_;  // effects first, in effects_ order, then the solver's own
   std::size_t neighbour_timer_, stress_timer_, integration_timer_, health_timer_;
+  // Index of the effect whose pass runs the stress update, or effects_.size() for none.
+  std::size_t stress_update_effect_;
 };
 
 }  // namespace sphwall

@@ -20,7 +20,8 @@ std::unique_ptr<TimeLoop> make_time_loop(const Scene& scene, ParticleSet& partic
   const Box box = grid_box(scene, particles);
   return std::make_unique<TimeLoop>(particles, std::move(materials), std::move(effects),
                                     make_kernel(scene.kernel, scene.smoothing_length()), box,
-                                    scene.cfl, limits, HealthChecks(health, names, scene.cfl));
+                                    scene.cfl, limits, HealthChecks(health, names, scene.cfl),
+                                    scene.fused_pair_passes);
 }
 
 }  // namespace sphwall

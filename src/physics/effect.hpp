@@ -26,6 +26,13 @@ enum class Phase {
 // rates (Rates) or accelerations (Forces); every later effect of the phase adds to them. So
 // nothing clears them beforehand.
 
+// Work on soil particles [begin, end) that the integrator hands to a pass over the particles.
+class ParticleUpdate {
+ public:
+  virtual ~ParticleUpdate() = default;
+  virtual void operator()(std::size_t begin, std::size_t end) const = 0;
+};
+
 // What an effect sees during a step. Nothing here is global: the integrator builds it.
 struct StepContext {
   ParticleSet& particles;
@@ -36,6 +43,12 @@ struct StepContext {
   std::vector<Vec2>& boundary_pair_velocity;
   double time;
   double dt;
+  // Set for the last effect of the Rates phase when it takes it (Effect::takes_after_rates):
+  // the integrator's stress and density update, to be called on a block of particles as soon
+  // as their rates are complete, while they are in cache (time_loop.cpp). It changes their
+  // density, stress and material state while the pass goes on, so a Rates-phase effect reads
+  // none of them of a partner during its pass (a snapshot taken before it, as m/ρ, is fine).
+  const ParticleUpdate* after_rates = nullptr;
 };
 
 class Effect {
@@ -46,6 +59,9 @@ class Effect {
   // Whether the effect reads W_ij itself (NeighbourRows::value), not only ∇W: the lists then
   // hold kernel values too.
   virtual bool reads_kernel_values() const { return false; }
+  // Whether add_rates calls ctx.after_rates (when set) on every soil particle, once its rates
+  // are complete.
+  virtual bool takes_after_rates() const { return false; }
   virtual void prepare(StepContext&) {}
   virtual void add_rates(StepContext&) {}
   virtual void add_forces(StepContext&) {}

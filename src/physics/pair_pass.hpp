@@ -9,6 +9,8 @@
 // once: beyond the cache, each extra pass over the rows costs about as much as its arithmetic.
 // The terms are fixed at compile time (inlined into the loop); which pass a scene gets is
 // decided in effect_registry.cpp. A pass is one effect: its timer is the sum of its terms.
+// A rates pass also runs the integrator's stress update of each particle right after the
+// particle's sums (StepContext::after_rates), while its rates are still in registers.
 #pragma once
 
 #include <string>
@@ -46,6 +48,7 @@ class PairPass final : public Effect {
                   : std::string(First::kName) + "+" + std::string(Second::kName)) {}
   std::string_view name() const override { return name_; }
   bool uses(Phase p) const override { return p == phase_; }
+  bool takes_after_rates() const override { return phase_ == Phase::Rates; }
   void add_rates(StepContext& ctx) override { run(ctx); }
   void add_forces(StepContext& ctx) override { run(ctx); }
 
@@ -57,30 +60,39 @@ class PairPass final : public Effect {
     const NeighbourRows& inner = ctx.neighbours.inner;
     const NeighbourRows& boundary = ctx.neighbours.boundary;
     const std::size_t n = p.soil_count();
-    for_each_particle(n, [&](std::size_t i) {
-      if (i + NeighbourRows::kPrefetchAhead < n)
-        inner.prefetch_row(i + NeighbourRows::kPrefetchAhead);
-      auto a = first_.row(ctx, i);
-      auto b = second_.row(ctx, i);
-      const Vec2 xi = p.position[i];
-      for (const auto& e : inner.row(i)) {
-        const Vec2 xij = xi - p.position[e.j];
-        const Vec2 grad = e.grad(xij);
-        a.inner(e.j, xij, grad);
-        b.inner(e.j, xij, grad);
+    const ParticleUpdate* after_rates = phase_ == Phase::Rates ? ctx.after_rates : nullptr;
+    for_each_block(n, kBlock, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        if (i + NeighbourRows::kPrefetchAhead < n)
+          inner.prefetch_row(i + NeighbourRows::kPrefetchAhead);
+        auto a = first_.row(ctx, i);
+        auto b = second_.row(ctx, i);
+        const Vec2 xi = p.position[i];
+        for (const auto& e : inner.row(i)) {
+          const Vec2 xij = xi - p.position[e.j];
+          const Vec2 grad = e.grad(xij);
+          a.inner(e.j, xij, grad);
+          b.inner(e.j, xij, grad);
+        }
+        std::size_t k = boundary.begin_index(i);
+        for (const auto& e : boundary.row(i)) {
+          const Vec2 xij = xi - p.position[e.j];
+          const Vec2 grad = e.grad(xij);
+          a.boundary(e.j, k, xij, grad);
+          b.boundary(e.j, k, xij, grad);
+          ++k;
+        }
+        a.finish();
+        b.finish();
       }
-      std::size_t k = boundary.begin_index(i);
-      for (const auto& e : boundary.row(i)) {
-        const Vec2 xij = xi - p.position[e.j];
-        const Vec2 grad = e.grad(xij);
-        a.boundary(e.j, k, xij, grad);
-        b.boundary(e.j, k, xij, grad);
-        ++k;
-      }
-      a.finish();
-      b.finish();
+      // In a loop of its own: the update's dependency chains (divisions, square roots) of
+      // consecutive particles overlap, as they would not between two particles' pair sums.
+      if (after_rates) (*after_rates)(begin, end);
     });
   }
+
+  // Particles a block: the update after the rates finds them in the first-level cache.
+  static constexpr std::size_t kBlock = 64;
 
   Phase phase_;
   First first_;

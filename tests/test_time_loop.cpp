@@ -1,0 +1,88 @@
+// The stress update run inside the rates pass, block by block (StepContext::after_rates), gives
+// bit for bit the state of the update in a pass of its own after the rates: the rates pass reads
+// nothing that the update changes. And its time is the pass's, under the pass's name.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "integrators/time_loop.hpp"
+#include "physics/effect_registry.hpp"
+#include "run_command.hpp"
+#include "scene/initial_stress.hpp"
+#include "scene/particle_builder.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace sphwall {
+namespace {
+
+struct Run {
+  Scene scene;
+  Bodies bodies;
+  ParticleSet particles;
+  std::unique_ptr<TimeLoop> loop;
+};
+
+// The backfill against the wall (Drucker–Prager sand, dummy boundaries, artificial viscosity,
+// gravity, the rigid wall), with the stress update in the rates pass or after it.
+std::unique_ptr<Run> start(bool stress_update_in_rates_pass) {
+  auto run = std::make_unique<Run>();
+  const ParameterTable params;
+  run->scene =
+      load_scene(testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml", {}, params);
+  const Scene& scene = run->scene;
+  auto materials = build_materials(scene);
+  run->particles = build_particles(scene, materials, run->bodies);
+  apply_initial_stress(scene, run->particles);
+  ScanLimits limits{scene.domain, {}, scene.max_compression, scene.max_expansion};
+  MaterialNames names;
+  for (const auto& m : scene.materials) {
+    limits.reference_density.push_back(m.density);
+    names.names.push_back(m.name);
+    names.youngs_modulus.push_back(m.youngs_modulus);
+  }
+  HealthLimits health{scene.min_dt_fraction, scene.max_penetration_over_dx * scene.dx};
+  run->loop = std::make_unique<TimeLoop>(
+      run->particles, std::move(materials), build_effects(scene, run->particles, run->bodies),
+      make_kernel(scene.kernel, scene.smoothing_length()), grid_box(scene, run->particles),
+      scene.cfl, limits, HealthChecks(health, names, scene.cfl), stress_update_in_rates_pass);
+  run->loop->initialise();
+  return run;
+}
+
+bool has_timer(const TimeLoop& loop, const std::string& name) {
+  const auto& t = loop.timers();
+  return std::any_of(t.begin(), t.end(), [&](const PhaseTimer& p) { return p.name == name; });
+}
+
+TEST(TimeLoop, StressUpdateInTheRatesPassIsBitForBitTheSeparateOne) {
+  const auto inside = start(true);
+  const auto after = start(false);
+  for (int s = 0; s < 60; ++s) {
+    inside->loop->step(inside->scene.end_time);
+    after->loop->step(after->scene.end_time);
+  }
+  const ParticleSet& a = inside->particles;
+  const ParticleSet& b = after->particles;
+  ASSERT_EQ(a.soil_count(), b.soil_count());
+  ASSERT_GT(a.soil_count(), 100u);
+  std::size_t differing = 0, yielded = 0;
+  for (std::size_t i = 0; i < a.soil_count(); ++i) {
+    const bool same = a.position[i] == b.position[i] && a.velocity[i] == b.velocity[i] &&
+                      a.density[i] == b.density[i] && a.stress[i].plane == b.stress[i].plane &&
+                      a.stress[i].zz == b.stress[i].zz &&
+                      a.material_state[i].plastic_strain == b.material_state[i].plastic_strain;
+    differing += same ? 0 : 1;
+    yielded += a.material_state[i].plastic_strain > 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(differing, 0u);
+  EXPECT_GT(yielded, 0u);  // the plastic branch of the update was taken, too
+  EXPECT_EQ(inside->loop->time(), after->loop->time());
+
+  EXPECT_TRUE(has_timer(*inside->loop, "continuity+strain_rate+stress_update"));
+  EXPECT_FALSE(has_timer(*inside->loop, "stress_update"));
+  EXPECT_TRUE(has_timer(*after->loop, "continuity+strain_rate"));
+  EXPECT_TRUE(has_timer(*after->loop, "stress_update"));
+}
+
+}  // namespace
+}  // namespace sphwall
