@@ -1,6 +1,7 @@
-// The stress update run inside the rates pass, block by block (StepContext::after_rates), gives
-// bit for bit the state of the update in a pass of its own after the rates: the rates pass reads
-// nothing that the update changes. And its time is the pass's, under the pass's name.
+// The step's pipeline (time_loop.hpp: the rows refreshed and the Prepare and Rates phases run
+// block by block, the stress update inside the rates pass) gives bit for bit the state of the
+// phases one after the other with the stress update in a pass of its own: no stage reads what
+// a later block's stages change. And the update's time is the rates pass's, under its name.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,8 +24,8 @@ struct Run {
 };
 
 // The backfill against the wall (Drucker–Prager sand, dummy boundaries, artificial viscosity,
-// gravity, the rigid wall), with the stress update in the rates pass or after it.
-std::unique_ptr<Run> start(bool stress_update_in_rates_pass) {
+// gravity, the rigid wall), pipelined or phase by phase.
+std::unique_ptr<Run> start(bool pipelined) {
   auto run = std::make_unique<Run>();
   const ParameterTable params;
   run->scene =
@@ -44,7 +45,7 @@ std::unique_ptr<Run> start(bool stress_update_in_rates_pass) {
   run->loop = std::make_unique<TimeLoop>(
       run->particles, std::move(materials), build_effects(scene, run->particles, run->bodies),
       make_kernel(scene.kernel, scene.smoothing_length()), grid_box(scene, run->particles),
-      scene.cfl, limits, HealthChecks(health, names, scene.cfl), stress_update_in_rates_pass);
+      scene.cfl, limits, HealthChecks(health, names, scene.cfl), pipelined);
   run->loop->initialise();
   return run;
 }
@@ -54,8 +55,8 @@ bool has_timer(const TimeLoop& loop, const std::string& name) {
   return std::any_of(t.begin(), t.end(), [&](const PhaseTimer& p) { return p.name == name; });
 }
 
-TEST(TimeLoop, StressUpdateInTheRatesPassIsBitForBitTheSeparateOne) {
-  const auto inside = start(true);
+TEST(TimeLoop, PipelinedStepIsBitForBitThePhaseByPhaseOne) {
+  const auto inside = start(true);  // the stress update inside the rates pass
   const auto after = start(false);
   for (int s = 0; s < 60; ++s) {
     inside->loop->step(inside->scene.end_time);

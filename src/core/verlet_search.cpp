@@ -92,22 +92,46 @@ void VerletNeighbourSearch::find_candidates(const ParticleSet& p, bool soil_part
 
 void VerletNeighbourSearch::refresh(const ParticleSet& p, const Kernel& kernel,
                                     NeighbourLists& out) const {
-  refresh_rows(p, kernel, inner_, out.with_kernel_values, out.inner);
-  refresh_rows(p, kernel, boundary_, out.with_kernel_values, out.boundary);
+  size_rows(p, out);
+  // Blocks as in the step's pipeline (time_loop.cpp); any split gives the same rows.
+  constexpr std::size_t kBlock = 256;
+  const std::size_t soil = p.soil_count();
+  const long blocks = static_cast<long>((soil + kBlock - 1) / kBlock);
+#pragma omp parallel for schedule(static)
+  for (long b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
+    refresh_block(p, kernel, out, begin, std::min(soil, begin + kBlock));
+  }
 }
 
-void VerletNeighbourSearch::refresh_rows(const ParticleSet& p, const Kernel& kernel,
-                                         const CandidateRows& candidates, bool with_values,
-                                         NeighbourRows& rows) const {
-  const Vec2* x = p.position.data();
-  const std::size_t soil = p.soil_count();
-  const double support2 = support_ * support_;
-  const auto n = static_cast<long>(soil);
-  // Each row has room for all its candidates: filled in one pass, without counting first.
+void VerletNeighbourSearch::size_rows(const ParticleSet& p, NeighbourLists& out) const {
+  size_rows(inner_, out.with_kernel_values, p.soil_count(), out.inner);
+  size_rows(boundary_, out.with_kernel_values, p.soil_count(), out.boundary);
+}
+
+void VerletNeighbourSearch::refresh_block(const ParticleSet& p, const Kernel& kernel,
+                                          NeighbourLists& out, std::size_t begin,
+                                          std::size_t end) const {
+  refresh_rows(p, kernel, inner_, out.inner, begin, end);
+  refresh_rows(p, kernel, boundary_, out.boundary, begin, end);
+}
+
+// Each row has room for all its candidates: filled in one pass, without counting first.
+void VerletNeighbourSearch::size_rows(const CandidateRows& candidates, bool with_values,
+                                      std::size_t soil, NeighbourRows& rows) {
   rows.offsets_ = candidates.offsets;
   rows.ends_.resize(soil);
   rows.entries_.resize(candidates.partners.size());
   rows.values_.resize(with_values ? rows.entries_.size() : 0);
+}
+
+void VerletNeighbourSearch::refresh_rows(const ParticleSet& p, const Kernel& kernel,
+                                         const CandidateRows& candidates, NeighbourRows& rows,
+                                         std::size_t begin, std::size_t end) const {
+  const Vec2* x = p.position.data();
+  const auto n = static_cast<long>(p.soil_count());
+  const double support2 = support_ * support_;
+  const bool with_values = !rows.values_.empty();
   // Raw pointers: the stores into the rows cannot alias what the loop reads, which the
   // compiler cannot tell from the vectors themselves.
   const std::size_t* candidate_offsets = candidates.offsets.data();
@@ -115,8 +139,7 @@ void VerletNeighbourSearch::refresh_rows(const ParticleSet& p, const Kernel& ker
   NeighbourEntry* entries = rows.entries_.data();
   double* values = rows.values_.data();
   std::size_t* ends = rows.ends_.data();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  for (long i = static_cast<long>(begin); i < static_cast<long>(end); ++i) {
     // The pairs of a row within the support are collected without a branch (the index
     // advances by the comparison), then evaluated in batches: one kernel call per batch.
     constexpr std::size_t kBatch = 64;

@@ -34,6 +34,11 @@ class VerletNeighbourSearch {
   void add_soil_travel(double distance) { soil_travel_ += distance; }
   // Neighbour lists (pairs within the support, with W and ∇W) from the candidates.
   void refresh(const ParticleSet& p, const Kernel& kernel, NeighbourLists& out) const;
+  // The same in two parts, for a step that refreshes block by block: size_rows once, then
+  // refresh_block for every block [begin, end) of soil particles (any order, any thread).
+  void size_rows(const ParticleSet& p, NeighbourLists& out) const;
+  void refresh_block(const ParticleSet& p, const Kernel& kernel, NeighbourLists& out,
+                     std::size_t begin, std::size_t end) const;
 
   // Everything the search carries from one rebuild to the next, for checkpoints: a run resumed
   // with it refreshes the same candidates in the same order as one never interrupted.
@@ -59,8 +64,10 @@ class VerletNeighbourSearch {
     std::vector<int> partners;
   };
   void find_candidates(const ParticleSet& p, bool soil_partners, CandidateRows& rows) const;
+  static void size_rows(const CandidateRows& candidates, bool with_values, std::size_t soil,
+                        NeighbourRows& rows);
   void refresh_rows(const ParticleSet& p, const Kernel& kernel, const CandidateRows& candidates,
-                    bool with_values, NeighbourRows& rows) const;
+                    NeighbourRows& rows, std::size_t begin, std::size_t end) const;
 
   CellGrid grid_;
   double support_;

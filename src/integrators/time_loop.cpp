@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/parallel.hpp"
@@ -42,7 +44,7 @@ class StressAndDensityUpdate final : public ParticleUpdate {
 TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
                    std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel,
                    const Box& grid_box, double cfl, ScanLimits scan_limits, HealthChecks health,
-                   bool stress_update_in_rates_pass)
+                   bool pipelined)
     : particles_(particles),
       materials_(std::move(materials)),
       effects_(std::move(effects)),
@@ -57,9 +59,15 @@ TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>
     if (effects_[k].effect->uses(Phase::Rates)) stress_update_effect_ = k;
   }
   if (stress_update_effect_ < effects_.size() &&
-      !(stress_update_in_rates_pass &&
-        effects_[stress_update_effect_].effect->takes_after_rates())) {
+      !(pipelined && effects_[stress_update_effect_].effect->takes_after_rates())) {
     stress_update_effect_ = effects_.size();
+  }
+  // The pipeline needs every Prepare and Rates effect to run in blocks, and the stress update
+  // in the rates pass.
+  pipeline_ = stress_update_effect_ < effects_.size();
+  for (const auto& e : effects_) {
+    const bool staged = e.effect->uses(Phase::Prepare) || e.effect->uses(Phase::Rates);
+    if (staged && !e.effect->runs_in_blocks()) pipeline_ = false;
   }
   for (std::size_t k = 0; k < effects_.size(); ++k) {
     const auto& e = effects_[k];
@@ -100,12 +108,73 @@ void TimeLoop::run_phase(Phase phase, StepContext& ctx) {
 
 void TimeLoop::neighbour_search() {
   ScopedTimer timer(timers_[neighbour_timer_]);
+  rebuild_if_needed();
+  search_.refresh(particles_, *kernel_, neighbours_);
+  boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
+}
+
+void TimeLoop::rebuild_if_needed() {
   if (search_.needs_rebuild(particles_)) {
     const std::vector<int> order = search_.rebuild(particles_);
     for (auto& e : effects_) e.effect->reorder_soil(order);
   }
-  search_.refresh(particles_, *kernel_, neighbours_);
-  boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
+}
+
+// The rows are refreshed, and the Prepare and Rates phases run, block by block: each block's
+// rows are read by its phases right after they were written, from the cache. Every stage
+// writes only its block's rows, rates and stress, so the blocks can go in any order and the
+// results are those of the phases one after the other. Each thread clocks its stages; the
+// wall time of the blocks is shared among the stages' timers as the threads' time was.
+void TimeLoop::refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate& update) {
+  using Clock = std::chrono::steady_clock;
+  std::vector<std::size_t> stage_timer{neighbour_timer_};
+  std::vector<Effect*> stage_effect{nullptr};
+  std::vector<StepContext> stage_context{ctx};
+  for (const Phase phase : {Phase::Prepare, Phase::Rates}) {
+    for (std::size_t k = 0; k < effects_.size(); ++k) {
+      Effect& e = *effects_[k].effect;
+      if (!e.uses(phase)) continue;
+      const auto start = Clock::now();
+      e.begin_blocks(ctx);
+      timers_[k].seconds += std::chrono::duration<double>(Clock::now() - start).count();
+      stage_timer.push_back(k);
+      stage_effect.push_back(&e);
+      stage_context.push_back(ctx);
+      stage_context.back().after_rates = k == stress_update_effect_ ? &update : nullptr;
+    }
+  }
+  const std::size_t stages = stage_timer.size();
+  std::vector<double> thread_seconds(stages, 0.0);
+  const std::size_t n = particles_.soil_count();
+  const long blocks = static_cast<long>((n + kPipelineBlock - 1) / kPipelineBlock);
+  const auto start = Clock::now();
+#pragma omp parallel
+  {
+    std::vector<double> mine(stages, 0.0);
+#pragma omp for schedule(static)
+    for (long b = 0; b < blocks; ++b) {
+      const std::size_t begin = static_cast<std::size_t>(b) * kPipelineBlock;
+      const std::size_t end = std::min(n, begin + kPipelineBlock);
+      auto t = Clock::now();
+      search_.refresh_block(particles_, *kernel_, neighbours_, begin, end);
+      for (std::size_t s = 0; s < stages; ++s) {
+        if (s > 0) stage_effect[s]->run_block(stage_context[s], begin, end);
+        const auto now = Clock::now();
+        mine[s] += std::chrono::duration<double>(now - t).count();
+        t = now;
+      }
+    }
+#pragma omp critical
+    for (std::size_t s = 0; s < stages; ++s) thread_seconds[s] += mine[s];
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  double threads_total = 0.0;
+  for (double t : thread_seconds) threads_total += t;
+  for (std::size_t s = 0; s < stages; ++s) {
+    PhaseTimer& timer = timers_[stage_timer[s]];
+    timer.seconds += threads_total > 0.0 ? wall * thread_seconds[s] / threads_total : 0.0;
+    if (s > 0) ++timer.calls;  // the neighbour search counted its call already
+  }
 }
 
 void TimeLoop::initialise() {
@@ -155,15 +224,27 @@ void TimeLoop::step(double max_dt) {
     run_phase(Phase::Kick, before);
     run_phase(Phase::Drift, before);
   }
-  neighbour_search();
-  time_ += dt;
-  StepContext ctx = context(dt);
-  run_phase(Phase::Prepare, ctx);
   const StressAndDensityUpdate update(particles_, materials_, dt);
-  ctx.after_rates = &update;
-  run_phase(Phase::Rates, ctx);
-  ctx.after_rates = nullptr;
-  if (stress_update_effect_ == effects_.size()) update_stress_and_density(dt);
+  if (pipeline_) {
+    {
+      ScopedTimer timer(timers_[neighbour_timer_]);
+      rebuild_if_needed();
+      search_.size_rows(particles_, neighbours_);
+      boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
+    }
+    time_ += dt;
+    StepContext ctx = context(dt);
+    refresh_prepare_and_rates(ctx, update);
+  } else {
+    neighbour_search();
+    time_ += dt;
+    StepContext ctx = context(dt);
+    run_phase(Phase::Prepare, ctx);
+    ctx.after_rates = &update;
+    run_phase(Phase::Rates, ctx);
+    if (stress_update_effect_ == effects_.size()) update_stress_and_density(dt);
+  }
+  StepContext ctx = context(dt);
   run_phase(Phase::Forces, ctx);
   // The bodies' half kick reads only their own forces, so the soil's can follow it, in the
   // scan's pass.

@@ -4,9 +4,12 @@
 //   2. kick  v += ½Δt a                       6. ρ += Δt dρ/dt, σ ← material update
 //   3. drift x += Δt v                        7. Forces phase: a
 //   4. neighbour search, Prepare phase        8. kick  v += ½Δt a
-// Step 6 runs inside the Rates phase's pass, particle by particle, when the loop is built with
-// stress_update_in_rates_pass and the last Rates effect takes it (Effect::takes_after_rates);
-// its time is then that pass's (timer "<pass>+stress_update"), else a pass and timer of its own.
+// Built `pipelined` (the scene's sph.fused_pair_passes), the loop runs step 6 inside the Rates
+// phase's pass, block by block, when the last Rates effect takes it (Effect::takes_after_rates):
+// its time is then that pass's (timer "<pass>+stress_update"), else a pass and timer of its
+// own. And when every Prepare and Rates effect can (Effect::runs_in_blocks), step 4's refresh,
+// the Prepare phase and steps 5–6 go block by block, each block's stages one after the other.
+// Either way the results are bit for bit those of the steps one after the other.
 // The neighbour search reorders the soil particles by cell when it rebuilds (verlet_search);
 // effects that keep per-particle state between steps are told through Effect::reorder_soil.
 // Rigid bodies take part in the kicks (Kick phase) and the drift (Drift phase).
@@ -33,8 +36,7 @@ class TimeLoop {
  public:
   TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
            std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel, const Box& grid_box,
-           double cfl, ScanLimits scan_limits, HealthChecks health,
-           bool stress_update_in_rates_pass = true);
+           double cfl, ScanLimits scan_limits, HealthChecks health, bool pipelined = true);
 
   // Neighbours and accelerations of the initial state.
   void initialise();
@@ -73,6 +75,8 @@ class TimeLoop {
  private:
   void run_phase(Phase phase, StepContext& ctx);
   void neighbour_search();
+  void rebuild_if_needed();
+  void refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate& update);
   void update_stress_and_density(double dt);
   StepContext context(double dt);
 
@@ -96,6 +100,11 @@ class TimeLoop {
   std::size_t neighbour_timer_, stress_timer_, integration_timer_, health_timer_;
   // Index of the effect whose pass runs the stress update, or effects_.size() for none.
   std::size_t stress_update_effect_;
+  // Whether the rows are refreshed and the Prepare and Rates phases run block by block.
+  bool pipeline_ = false;
+  // Soil particles a block of that pipeline: the block's rows and fields (about 0.1 MB) stay
+  // in the second-level cache from the refresh to the stress update.
+  static constexpr std::size_t kPipelineBlock = 256;
 };
 
 }  // namespace sphwall

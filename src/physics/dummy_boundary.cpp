@@ -22,11 +22,15 @@ Vec2 DummyBoundary::dummy_velocity(const Vec2& x_soil, const Vec2& v_soil, const
 }
 
 void DummyBoundary::prepare(StepContext& ctx) {
-  ParticleSet& p = ctx.particles;
+  ctx.boundary_pair_velocity.resize(ctx.neighbours.boundary.total());
+  for_each_particle(ctx.particles.soil_count(), [&](std::size_t i) { run_block(ctx, i, i + 1); });
+}
+
+void DummyBoundary::run_block(StepContext& ctx, std::size_t begin, std::size_t end) {
+  const ParticleSet& p = ctx.particles;
   const auto& rows = ctx.neighbours.boundary;
-  ctx.boundary_pair_velocity.resize(rows.total());
   const std::size_t first_dummy = p.soil_count();
-  for_each_particle(p.soil_count(), [&](std::size_t i) {
+  for (std::size_t i = begin; i < end; ++i) {
     std::size_t k = rows.begin_index(i);
     for (const auto& e : rows.row(i)) {
       const std::size_t b = static_cast<std::size_t>(e.j) - first_dummy;
@@ -34,7 +38,7 @@ void DummyBoundary::prepare(StepContext& ctx) {
           dummy_velocity(p.position[i], p.velocity[i], p.position[e.j], p.boundary_normal[b],
                          p.boundary_depth[b], p.boundary_velocity[b], p.boundary_slip[b]);
     }
-  });
+  }
 }
 
 std::optional<HealthViolation> DummyBoundary::check_health(const StepContext& ctx,

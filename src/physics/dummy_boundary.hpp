@@ -27,6 +27,8 @@ class DummyBoundary final : public Effect {
   std::string_view name() const override { return "dummy_boundary"; }
   bool uses(Phase p) const override { return p == Phase::Prepare; }
   void prepare(StepContext& ctx) override;
+  bool runs_in_blocks() const override { return true; }
+  void run_block(StepContext& ctx, std::size_t begin, std::size_t end) override;
   // Penetration: a soil particle next to dummies lying behind a surface by more than the bound.
   std::optional<HealthViolation> check_health(const StepContext& ctx,
                                               const HealthLimits& limits) const override;

@@ -62,6 +62,16 @@ class Effect {
   // Whether add_rates calls ctx.after_rates (when set) on every soil particle, once its rates
   // are complete.
   virtual bool takes_after_rates() const { return false; }
+  // Block by block: an effect of the Prepare or the Rates phase whose work on a soil particle
+  // reads the neighbour rows of that particle only (its partners' positions, velocities and
+  // masses, but not their rows) can do its phase on blocks of particles, in the step's
+  // pipeline that refreshes the rows of a block and runs these phases on it while the block is
+  // in cache (time_loop.cpp). Its phase is then begin_blocks once, serially, for what it
+  // computes of every particle beforehand, and run_block on every block [begin, end), from
+  // any thread; ctx.after_rates as for add_rates.
+  virtual bool runs_in_blocks() const { return false; }
+  virtual void begin_blocks(StepContext&) {}
+  virtual void run_block(StepContext&, std::size_t /*begin*/, std::size_t /*end*/) {}
   virtual void prepare(StepContext&) {}
   virtual void add_rates(StepContext&) {}
   virtual void add_forces(StepContext&) {}

@@ -13,6 +13,7 @@
 // particle's sums (StepContext::after_rates), while its rates are still in registers.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -51,48 +52,59 @@ class PairPass final : public Effect {
   bool takes_after_rates() const override { return phase_ == Phase::Rates; }
   void add_rates(StepContext& ctx) override { run(ctx); }
   void add_forces(StepContext& ctx) override { run(ctx); }
-
- private:
-  void run(StepContext& ctx) {
+  bool runs_in_blocks() const override { return phase_ == Phase::Rates; }
+  void begin_blocks(StepContext& ctx) override {
     first_.prepare(ctx);
     second_.prepare(ctx);
+  }
+  void run_block(StepContext& ctx, std::size_t begin, std::size_t end) override {
+    const ParticleUpdate* after_rates = phase_ == Phase::Rates ? ctx.after_rates : nullptr;
+    for (std::size_t sub = begin; sub < end; sub += kUpdateBlock) {
+      const std::size_t sub_end = std::min(end, sub + kUpdateBlock);
+      for (std::size_t i = sub; i < sub_end; ++i) sum_row(ctx, i);
+      // In a loop of its own: the update's dependency chains (divisions, square roots) of
+      // consecutive particles overlap, as they would not between two particles' pair sums.
+      if (after_rates) (*after_rates)(sub, sub_end);
+    }
+  }
+
+ private:
+  // Particles a block of the update after the rates: it finds them in the first-level cache.
+  static constexpr std::size_t kUpdateBlock = 64;
+
+  void run(StepContext& ctx) {
+    begin_blocks(ctx);
+    for_each_block(ctx.particles.soil_count(), kUpdateBlock,
+                   [&](std::size_t begin, std::size_t end) { run_block(ctx, begin, end); });
+  }
+
+  // The terms' sums over particle i's rows.
+  void sum_row(StepContext& ctx, std::size_t i) {
     const ParticleSet& p = ctx.particles;
     const NeighbourRows& inner = ctx.neighbours.inner;
     const NeighbourRows& boundary = ctx.neighbours.boundary;
-    const std::size_t n = p.soil_count();
-    const ParticleUpdate* after_rates = phase_ == Phase::Rates ? ctx.after_rates : nullptr;
-    for_each_block(n, kBlock, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        if (i + NeighbourRows::kPrefetchAhead < n)
-          inner.prefetch_row(i + NeighbourRows::kPrefetchAhead);
-        auto a = first_.row(ctx, i);
-        auto b = second_.row(ctx, i);
-        const Vec2 xi = p.position[i];
-        for (const auto& e : inner.row(i)) {
-          const Vec2 xij = xi - p.position[e.j];
-          const Vec2 grad = e.grad(xij);
-          a.inner(e.j, xij, grad);
-          b.inner(e.j, xij, grad);
-        }
-        std::size_t k = boundary.begin_index(i);
-        for (const auto& e : boundary.row(i)) {
-          const Vec2 xij = xi - p.position[e.j];
-          const Vec2 grad = e.grad(xij);
-          a.boundary(e.j, k, xij, grad);
-          b.boundary(e.j, k, xij, grad);
-          ++k;
-        }
-        a.finish();
-        b.finish();
-      }
-      // In a loop of its own: the update's dependency chains (divisions, square roots) of
-      // consecutive particles overlap, as they would not between two particles' pair sums.
-      if (after_rates) (*after_rates)(begin, end);
-    });
+    if (i + NeighbourRows::kPrefetchAhead < p.soil_count())
+      inner.prefetch_row(i + NeighbourRows::kPrefetchAhead);
+    auto a = first_.row(ctx, i);
+    auto b = second_.row(ctx, i);
+    const Vec2 xi = p.position[i];
+    for (const auto& e : inner.row(i)) {
+      const Vec2 xij = xi - p.position[e.j];
+      const Vec2 grad = e.grad(xij);
+      a.inner(e.j, xij, grad);
+      b.inner(e.j, xij, grad);
+    }
+    std::size_t k = boundary.begin_index(i);
+    for (const auto& e : boundary.row(i)) {
+      const Vec2 xij = xi - p.position[e.j];
+      const Vec2 grad = e.grad(xij);
+      a.boundary(e.j, k, xij, grad);
+      b.boundary(e.j, k, xij, grad);
+      ++k;
+    }
+    a.finish();
+    b.finish();
   }
-
-  // Particles a block: the update after the rates finds them in the first-level cache.
-  static constexpr std::size_t kBlock = 64;
 
   Phase phase_;
   First first_;
