@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "integrators/time_loop.hpp"
+#include "integrators/time_loop_factory.hpp"
 #include "physics/effect_registry.hpp"
 #include "run_command.hpp"
 #include "scene/initial_stress.hpp"
@@ -34,18 +35,10 @@ std::unique_ptr<Run> start(bool pipelined) {
   auto materials = build_materials(scene);
   run->particles = build_particles(scene, materials, run->bodies);
   apply_initial_stress(scene, run->particles);
-  ScanLimits limits{scene.domain, {}, scene.max_compression, scene.max_expansion};
-  MaterialNames names;
-  for (const auto& m : scene.materials) {
-    limits.reference_density.push_back(m.density);
-    names.names.push_back(m.name);
-    names.youngs_modulus.push_back(m.youngs_modulus);
-  }
-  HealthLimits health{scene.min_dt_fraction, scene.max_penetration_over_dx * scene.dx};
   run->loop = std::make_unique<TimeLoop>(
       run->particles, std::move(materials), build_effects(scene, run->particles, run->bodies),
       make_kernel(scene.kernel, scene.smoothing_length()), grid_box(scene, run->particles),
-      scene.cfl, limits, HealthChecks(health, names, scene.cfl), pipelined);
+      scene.cfl, scan_limits(scene), health_checks(scene), pipelined);
   run->loop->initialise();
   return run;
 }

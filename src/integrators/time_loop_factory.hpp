@@ -11,6 +11,11 @@
 
 namespace sphwall {
 
+// What the loop checks after every step (the scan's bounds, the health checks), as the scene
+// sets it.
+ScanLimits scan_limits(const Scene& scene);
+HealthChecks health_checks(const Scene& scene);
+
 // Takes the materials; `particles` and `bodies` must outlive the loop.
 std::unique_ptr<TimeLoop> make_time_loop(const Scene& scene, ParticleSet& particles,
                                          std::vector<std::unique_ptr<Material>> materials,
