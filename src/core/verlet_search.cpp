@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
+
 namespace sphwall {
 
 VerletNeighbourSearch::VerletNeighbourSearch(const Box& domain, double support, double skin)
@@ -93,15 +95,10 @@ void VerletNeighbourSearch::find_candidates(const ParticleSet& p, bool soil_part
 void VerletNeighbourSearch::refresh(const ParticleSet& p, const Kernel& kernel,
                                     NeighbourLists& out) const {
   size_rows(p, out);
-  // Blocks as in the step's pipeline (time_loop.cpp); any split gives the same rows.
-  constexpr std::size_t kBlock = 256;
-  const std::size_t soil = p.soil_count();
-  const long blocks = static_cast<long>((soil + kBlock - 1) / kBlock);
-#pragma omp parallel for schedule(static)
-  for (long b = 0; b < blocks; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
-    refresh_block(p, kernel, out, begin, std::min(soil, begin + kBlock));
-  }
+  // Any split into blocks gives the same rows.
+  for_each_block(p.soil_count(), 256, [&](std::size_t begin, std::size_t end) {
+    refresh_block(p, kernel, out, begin, end);
+  });
 }
 
 void VerletNeighbourSearch::size_rows(const ParticleSet& p, NeighbourLists& out) const {

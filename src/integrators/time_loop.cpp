@@ -224,27 +224,26 @@ void TimeLoop::step(double max_dt) {
     run_phase(Phase::Kick, before);
     run_phase(Phase::Drift, before);
   }
-  const StressAndDensityUpdate update(particles_, materials_, dt);
   if (pipeline_) {
-    {
-      ScopedTimer timer(timers_[neighbour_timer_]);
-      rebuild_if_needed();
-      search_.size_rows(particles_, neighbours_);
-      boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
-    }
-    time_ += dt;
-    StepContext ctx = context(dt);
-    refresh_prepare_and_rates(ctx, update);
+    ScopedTimer timer(timers_[neighbour_timer_]);
+    rebuild_if_needed();
+    search_.size_rows(particles_, neighbours_);  // the rows are refreshed in the pipeline
+    boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
   } else {
     neighbour_search();
-    time_ += dt;
-    StepContext ctx = context(dt);
+  }
+  time_ += dt;
+  StepContext ctx = context(dt);
+  const StressAndDensityUpdate update(particles_, materials_, dt);
+  if (pipeline_) {
+    refresh_prepare_and_rates(ctx, update);
+  } else {
     run_phase(Phase::Prepare, ctx);
     ctx.after_rates = &update;
     run_phase(Phase::Rates, ctx);
+    ctx.after_rates = nullptr;
     if (stress_update_effect_ == effects_.size()) update_stress_and_density(dt);
   }
-  StepContext ctx = context(dt);
   run_phase(Phase::Forces, ctx);
   // The bodies' half kick reads only their own forces, so the soil's can follow it, in the
   // scan's pass.

@@ -23,7 +23,8 @@ Vec2 DummyBoundary::dummy_velocity(const Vec2& x_soil, const Vec2& v_soil, const
 
 void DummyBoundary::prepare(StepContext& ctx) {
   ctx.boundary_pair_velocity.resize(ctx.neighbours.boundary.total());
-  for_each_particle(ctx.particles.soil_count(), [&](std::size_t i) { run_block(ctx, i, i + 1); });
+  for_each_block(ctx.particles.soil_count(), 256,
+                 [&](std::size_t begin, std::size_t end) { run_block(ctx, begin, end); });
 }
 
 void DummyBoundary::run_block(StepContext& ctx, std::size_t begin, std::size_t end) {

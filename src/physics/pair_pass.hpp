@@ -3,14 +3,16 @@
 // own file and supplies, per soil particle i, a row accumulator with
 //   inner(j, x_ij, ∇W_ij)        for a soil partner j,
 //   boundary(j, k, x_ij, ∇W_ij)  for a dummy partner j (entry k of the boundary rows),
-//   finish()                      to add the sum to particle i's rate or acceleration,
+//   finish()                      to set particle i's rate or acceleration to the sum (the
+//                                 pass's first term, effect.hpp, Phase) or add the sum to it,
 // and prepare(ctx) for what it computes once per particle before the loop (σ/ρ², m/ρ).
 // The pass forms x_ij and ∇W_ij once a pair for all its terms and streams the neighbour rows
 // once: beyond the cache, each extra pass over the rows costs about as much as its arithmetic.
 // The terms are fixed at compile time (inlined into the loop); which pass a scene gets is
 // decided in effect_registry.cpp. A pass is one effect: its timer is the sum of its terms.
-// A rates pass also runs the integrator's stress update of each particle right after the
-// particle's sums (StepContext::after_rates), while its rates are still in registers.
+// A rates pass also runs the integrator's stress update (StepContext::after_rates) on each
+// block of 64 particles right after the block's sums, while its rates are in the first-level
+// cache.
 #pragma once
 
 #include <algorithm>
