@@ -102,9 +102,18 @@ mstch::node criterion(const std::vector<Trial>& trials) {
     for (const auto& m : sr.value(reduction::kMaterials, json::array())) {
       if (m.is_string()) materials += (materials.empty() ? "" : ", ") + m.get<std::string>();
     }
+    std::string effects;
+    bool artificial_stress = false;
+    for (const auto& e : t.summary.value(summary::kEffects, json::array())) {
+      const std::string name = e.value(summary::effect::kName, std::string());
+      effects += (effects.empty() ? "" : ", ") + name;
+      artificial_stress = artificial_stress || name == "artificial_stress";
+    }
     return mstch::map{
         {"table", mstch::map{{"rows", rows}}},
         {"source", source},
+        {"effects", effects},
+        {"artificial_stress", artificial_stress},
         {"materials", materials.empty() ? std::string("the scene's soils") : materials}};
   }
   return false;

@@ -24,7 +24,7 @@ nlohmann::json trial(const std::string& scene, double factor) {
 // Griffiths & Lane (1999), example 1: FoS 1.4 by finite-element strength reduction. Within 5 %:
 // the slope must stand at F = 1.33 and fail at F = 1.47, so that the search's factor lies in
 // 1.4 ± 5 %. At the case's dx = 0.5 m (1,000 particles; H/dx = 20); measured at this dx: stands
-// at 1.35 (the crest moves 3.3 mm over the last second, limit 10 mm), fails at 1.40 (15 mm).
+// at 1.3778 (the crest moves 8.5 mm over the last second, limit 10 mm), fails at 1.3926 (12.2 mm).
 TEST(StrengthReductionCases, GriffithsAndLaneSlopeStandsAndFailsAroundOnePointFour) {
   const auto stands = trial("griffiths_lane_slope.toml", 1.33);
   EXPECT_FALSE(stands[reduction::kFailed].get<bool>()) << stands[reduction::kDecision];
@@ -37,17 +37,17 @@ TEST(StrengthReductionCases, GriffithsAndLaneSlopeStandsAndFailsAroundOnePointFo
             10.0 * fails[reduction::kGrowthLimit].get<double>());
 }
 
-// A vertical cut H = 4 m in clay (φ = 0, c = 30 kPa, γ = 19.62 kN/m³), between the bounds of
-// limit analysis (Chen 1975, Limit Analysis and Soil Plasticity): a statically admissible
-// stress field holds the cut to H = 2√2 c/γ (Heyman 1973's lower bound: it must stand at
-// F = 2.83 c/(γH) = 1.082), and Taylor's toe circle, a mechanism, collapses it at 3.83 c/γ
-// (upper bound: it must fail above F = 1.464; here 1.47). The SPH factor measured between them is in the README
-// (1.307 at this dx, 9.5 % below the 3.776 c/γ of finite-element limit analysis, Kammoun et al.
-// 2010).
-TEST(StrengthReductionCases, VerticalCutStandsAtTheLowerBoundAndFailsAboveTheUpperBound) {
-  const auto stands = trial("vertical_cut.toml", 1.08);
+// A vertical cut H = 4 m in clay (φ = 0, c = 30 kPa, γ = 19.62 kN/m³). Taylor's toe circle
+// gives H_c = 3.83 c/γ, F = 3.83 c/(γH) = 1.464 (Taylor 1948); finite-element limit analysis
+// brackets it at 3.7752–3.7776 c/γ, F = 1.443 (Kammoun et al. 2010). Within 5 % of Taylor's
+// factor: the cut must stand at F = 1.39 and fail at F = 1.537. Measured at the case's
+// dx = 0.2 m (H/dx = 20): stands at 1.4519 (5.0 mm over the last second, limit 10 mm), fails
+// at 1.4667 (11.9 mm). With the artificial stress on (docs/method.md §24) it failed at 1.311.
+TEST(StrengthReductionCases, VerticalCutFactorIsWithinFivePercentOfTaylors) {
+  const auto stands = trial("vertical_cut.toml", 1.39);
   EXPECT_FALSE(stands[reduction::kFailed].get<bool>()) << stands[reduction::kDecision];
-  const auto fails = trial("vertical_cut.toml", 1.47);
+  EXPECT_EQ(stands[reduction::kDecidedBy], reduction::decided::kAtRest);
+  const auto fails = trial("vertical_cut.toml", 1.537);
   EXPECT_TRUE(fails[reduction::kFailed].get<bool>()) << fails[reduction::kDecision];
   EXPECT_EQ(fails[reduction::kDecidedBy], reduction::decided::kMonitorGrowth);
 }

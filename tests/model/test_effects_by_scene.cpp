@@ -92,6 +92,20 @@ TEST(EffectsByScene, ArtificialStressOnlyWithCohesionOrWhenListed) {
   expect_called_every_step(listed, "artificial_stress", 1, 1);
 }
 
+// A strength-reduction trial asks whether the soil stands, which the artificial stress biases
+// (docs/method.md §24: it lowered the vertical cut's factor from 1.459 to 1.307): it is left out
+// of a trial whatever the cohesion, and kept when the scene lists it.
+TEST(EffectsByScene, ArtificialStressLeftOutOfAStrengthReductionTrialUnlessListed) {
+  const std::string trial = std::string(kCohesive) + " --set 'fos.monitor=[[2.0, 1.0]]' --set fos.window=0.01";
+  const auto implied = run_scene("backfill_no_wall.toml", "effects_cohesive_fos", trial);
+  EXPECT_TRUE(has_effect(implied, "strength_reduction"));
+  EXPECT_FALSE(has_effect(implied, "artificial_stress"));
+  const auto listed = run_scene(
+      "backfill_no_wall.toml", "effects_cohesive_fos_listed",
+      trial + R"( --set 'effects=["gravity","artificial_viscosity","artificial_stress"]')");
+  expect_called_every_step(listed, "artificial_stress", 1, 1);
+}
+
 // With sph.fused_pair_passes = false each pair sum, and the stress update, is a pass and a
 // timer of its own. The results are those of the fused passes up to the order in which the
 // accelerations are added: the kinetic energy agrees to round-off until, late in the run, a

@@ -5,6 +5,7 @@
 #include "core/parallel.hpp"
 #include "model/component.hpp"
 #include "model/effects/dummy_boundary.hpp"
+#include "model/effects/strength_reduction.hpp"
 
 namespace sphwall {
 
@@ -66,11 +67,14 @@ void declare(Declarations& d) {
          "n in f_ij = (W(r_ij)/W(dx))^n of the artificial stress");
 }
 
-// Cohesion lets the soil carry tension, which needs the artificial stress.
+// Cohesion lets the soil carry tension, which needs the artificial stress in a flow. A
+// strength-reduction trial is a question of equilibrium, which the term biases: it is left out
+// there unless listed (docs/method.md §6, §24).
 std::optional<std::string> implied(const Scene& scene) {
   bool cohesive = false;
   for (const auto& m : scene.materials) cohesive = cohesive || m.cohesion > 0.0;
-  if (!cohesive || !scene.section("artificial_stress").boolean("implied_by_cohesion")) {
+  if (!cohesive || !scene.section("artificial_stress").boolean("implied_by_cohesion") ||
+      is_strength_reduction_trial(scene)) {
     return std::nullopt;
   }
   return "implied by cohesion > 0";

@@ -10,6 +10,10 @@
 
 namespace sphwall {
 
+bool is_strength_reduction_trial(const Scene& scene) {
+  return !scene.section("fos").points("monitor").empty();
+}
+
 double reduction_factor_at(const StrengthReductionSpec& spec, double time) {
   const double settling = std::min(1.0, spec.factor);
   if (time < spec.reduce_time) return settling;
@@ -117,7 +121,7 @@ void declare(Declarations& d) {
 }
 
 std::optional<std::string> implied(const Scene& scene) {
-  if (scene.section("fos").points("monitor").empty()) return std::nullopt;
+  if (!is_strength_reduction_trial(scene)) return std::nullopt;
   return "implied by [fos]";
 }
 

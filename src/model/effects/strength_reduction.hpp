@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/effect.hpp"
+#include "model/scene.hpp"
 
 namespace sphwall {
 
@@ -34,6 +35,9 @@ struct StrengthReductionCriterion {
 
 // F(t) of the header's formula.
 double reduction_factor_at(const StrengthReductionSpec& spec, double time);
+
+// Whether the scene is a strength-reduction trial: its [fos] table names a monitoring point.
+bool is_strength_reduction_trial(const Scene& scene);
 
 class StrengthReduction final : public Effect,
                                 public AdjustsMaterials,
