@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -165,6 +166,26 @@ bool prepare_folder(const fs::path& dir) {
   return false;
 }
 
+// The same search at dx = coarser_dx into DIR/coarser/ (its own trials, fos.json and report),
+// beside which the report sets this one's factor and time. False while it waits for a job list
+// (--emit). Its outcome, whatever it is, does not change this search's exit code.
+bool run_coarser_search(const FosOptions& o, double coarser_dx, double dx) {
+  FosOptions coarse = o;
+  coarse.output = o.output / contract::fos::kCoarserFolder;
+  coarse.overrides.push_back(fmt::format("sph.dx={}", coarser_dx));
+  coarse.coarser = 0.0;
+  if (!o.quiet) {
+    fmt::print("fos: the same search at dx = {:g} m ({:g} × {:g} m) in {}, for what the factor's "
+               "accuracy costs\n",
+               coarser_dx, o.coarser, dx, coarse.output.string());
+  }
+  fos_command(coarse);
+  std::ifstream in(coarse.output / contract::kFosManifest);
+  const auto m = nlohmann::json::parse(in, nullptr, false);
+  return o.emit.empty() || m.is_discarded() ||
+         m.value(contract::fos::kStatus, std::string()) != contract::fos::status::kSearching;
+}
+
 }  // namespace
 
 int fos_report_command(const fs::path& folder) {
@@ -186,6 +207,13 @@ int fos_command(const FosOptions& o) {
   std::string error;
   if (!parse_range(o.range, settings, error)) {
     fmt::print(stderr, "error: {}\n", error);
+    return kBadInput;
+  }
+  if (!(o.coarser == 0.0 || o.coarser > 1.0) || !std::isfinite(o.coarser)) {
+    fmt::print(stderr,
+               "error: --coarser {}: give the factor by which the companion search's dx is "
+               "coarser, above 1 (e.g. --coarser 2), or 0 for none\n",
+               o.coarser);
     return kBadInput;
   }
   if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) {
@@ -216,6 +244,8 @@ int fos_command(const FosOptions& o) {
   if (o.emit.empty() && !share.note.empty()) fmt::print("fos: {}\n", share.note);
 
   FosRecord record{o.scene, o.overrides, settings, {}, {}};
+  record.dx = load_scene(scene, trial_overrides(o, settings.low), params).dx;
+  record.coarser_dx = o.coarser * record.dx;
   FosVerdicts verdicts;
   auto verdict_of = [&](double f) {
     return fos_trial_record(o.output, f, 0)[contract::fos::trial::kFailed].get<bool>();
@@ -273,11 +303,18 @@ int fos_command(const FosOptions& o) {
       break;
     }
   }
+  const bool found = record.search.status == FosStatus::Found && record.without_verdict.empty();
+  write_text_atomically(o.output / contract::kFosManifest,
+                        fos_manifest(record, o.output).dump(2) + "\n");
+  if (found && record.coarser_dx > 0.0 &&
+      !run_coarser_search(o, record.coarser_dx, record.dx)) {
+    return kOk;  // its job list written: a rerun continues it
+  }
   const nlohmann::json manifest = fos_manifest(record, o.output);
   write_text_atomically(o.output / contract::kFosManifest, manifest.dump(2) + "\n");
   const int reported = fos_report_command(o.output);
   const std::string conclusion = manifest[contract::fos::kConclusion].get<std::string>();
-  if (record.search.status == FosStatus::Found && record.without_verdict.empty()) {
+  if (found) {
     fmt::print("fos: {}\n", conclusion);
     if (manifest[contract::fos::kNonMonotonicText].is_string()) {
       fmt::print("fos: {}\n", manifest[contract::fos::kNonMonotonicText].get<std::string>());

@@ -1,5 +1,5 @@
 // `sphwall fos SCENE.toml -o DIR [--set k=v]... [--range F_LO,F_HI] [--tolerance dF] [--jobs N]
-// [--threads T] [--emit slurm|parallel] [--quiet]`: the scene's factor of safety by strength
+// [--threads T] [--emit slurm|parallel] [--coarser K] [--quiet]`: the scene's factor of safety by strength
 // reduction. Every trial is the scene run with c/F and tan φ/F (its [fos] table, fos.factor =
 // F) into DIR/trials/F_x.xxxx/; the search (studies/fos_search) brackets the F at which the
 // trials begin to fail; DIR/fos.json records it and DIR/report.html shows it.
@@ -21,6 +21,9 @@ struct FosOptions {
   int threads = 0;                     // per trial; 0: the cores shared out over the jobs
   std::string emit;                    // "", "slurm" or "parallel": the next round's job list
   bool quiet = false;
+  // Once the factor is found, the same search at dx × coarser into DIR/coarser/, so that the
+  // report shows what the factor's accuracy costs; 0: none.
+  double coarser = 2.0;
 };
 
 // Exit code: 0 the factor of safety found (or a job list written), 2 bad input (nothing run),

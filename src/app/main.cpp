@@ -143,6 +143,9 @@ int main(int argc, char** argv) {
                                             "0.5,3.0)");
   fos_cmd->add_option("--tolerance", fos.tolerance,
                       "the bracket's width at which the search ends (default 0.02)");
+  fos_cmd->add_option("--coarser", fos.coarser,
+                      "once found, the same search at dx × K into DIR/coarser/, to show what "
+                      "the factor's accuracy costs (default 2; 0: none)");
   add_batch_options(*fos_cmd, {"trials run at a time, and per round (default 1)", "trial",
                                "the next round's trials"},
                     fos.jobs, fos.threads, fos.emit, fos.quiet);

@@ -61,6 +61,20 @@ inline constexpr char kFailing[] = "failing";
 inline constexpr char kStanding[] = "standing";
 }  // namespace disagreement
 inline constexpr char kTotalWallSeconds[] = "total_wall_seconds";  // the trials' sum
+inline constexpr char kDx[] = "dx_m";  // the trials' particle spacing
+// The same search at a coarser dx, in DIR/coarser/ (a search folder of its own): what the
+// factor's accuracy costs. Null when the search ran without it (--coarser 0).
+inline constexpr char kCoarser[] = "coarser";
+inline constexpr char kCoarserFolder[] = "coarser";  // its folder, relative to fos.json
+namespace coarser {
+inline constexpr char kFolder[] = "folder";
+inline constexpr char kDx[] = "dx_m";
+inline constexpr char kStatus[] = "status";  // its fos.json's status; "not run" without one
+inline constexpr char kFos[] = "fos";        // its factor, null unless found
+inline constexpr char kBracketWidth[] = "bracket_width";
+inline constexpr char kTrialCount[] = "trial_count";
+inline constexpr char kTotalWallSeconds[] = "total_wall_seconds";
+}  // namespace coarser
 // The limit-equilibrium factors (summary design_checks, step 10) of the scene at its design
 // gravity, from the first trial's summary; a factor without a denominator is "inf".
 inline constexpr char kLimitEquilibrium[] = "limit_equilibrium";

@@ -119,6 +119,72 @@ mstch::node criterion(const std::vector<Trial>& trials) {
   return false;
 }
 
+// A cell of the accuracy table: fos.json's number at `key`, or a dash.
+mstch::map manifest_cell(const json& manifest, const std::string& key, double scale,
+                         const std::string& column, int digits = 4) {
+  const json* node = find_path(manifest, key);
+  if (node && node->is_number()) {
+    return mstch::map{{"cell", in_column(number_cell(node->get<double>(),
+                                                     {contract::kFosManifest, key}, scale, digits),
+                                         column)}};
+  }
+  return mstch::map{{"cell", false}, {"text", std::string("—")}, {"column", column}};
+}
+
+// What the factor's accuracy costs: this search beside the same one at a coarser dx
+// (DIR/coarser/), and in words how far the factor moved and how much longer the finer took.
+mstch::node accuracy_cost(const json& manifest) {
+  const json& coarser = manifest.value(fos::kCoarser, json(nullptr));
+  if (!coarser.is_object()) return false;
+  namespace c = fos::coarser;
+  const std::string k = std::string(fos::kCoarser) + ".";
+  auto row = [&](const std::string& label, const std::string& dx, const std::string& fos_key,
+                 const std::string& width, const std::string& seconds, std::string count) {
+    return mstch::map{{"label", label},
+                      {"cells", mstch::array{manifest_cell(manifest, dx, 1.0, "dx"),
+                                             manifest_cell(manifest, fos_key, 1.0, "fos",
+                                                           kFactorDigits),
+                                             manifest_cell(manifest, width, 1.0, "width"),
+                                             mstch::map{{"cell", false},
+                                                        {"text", std::move(count)},
+                                                        {"column", std::string("trials")}},
+                                             manifest_cell(manifest, seconds, 1.0, "seconds")}}};
+  };
+  const std::size_t trials = manifest.value(fos::kTrials, json::array()).size();
+  mstch::array rows{
+      row("this search", fos::kDx, fos::kFos, std::string(fos::kBracket) + "." + fos::bracket::kWidth,
+          fos::kTotalWallSeconds, std::to_string(trials)),
+      row(std::string("coarser (") + coarser.value(c::kStatus, std::string("not run")) + ")",
+          k + c::kDx, k + c::kFos, k + c::kBracketWidth, k + c::kTotalWallSeconds,
+          std::to_string(coarser.value(c::kTrialCount, 0)))};
+  std::string summary;
+  const json fine = manifest.value(fos::kFos, json(nullptr));
+  const json coarse = coarser.value(c::kFos, json(nullptr));
+  const json fine_s = manifest.value(fos::kTotalWallSeconds, json(nullptr));
+  const json coarse_s = coarser.value(c::kTotalWallSeconds, json(nullptr));
+  if (fine.is_number() && coarse.is_number() && coarse.get<double>() > 0.0) {
+    const double f = fine.get<double>(), fc = coarse.get<double>();
+    summary = fmt::format(
+        "From dx = {:.4g} m to {:.4g} m the factor moved by {:+.4f} ({:+.1f} %), against a "
+        "bracket of {:.4f} at the finer dx",
+        coarser.value(c::kDx, 0.0), manifest.value(fos::kDx, 0.0), f - fc, 100.0 * (f - fc) / fc,
+        find_path(manifest, std::string(fos::kBracket) + "." + fos::bracket::kWidth)
+            ->get<double>());
+    if (fine_s.is_number() && coarse_s.is_number() && coarse_s.get<double>() > 0.0) {
+      summary += fmt::format("; the finer search took {:.1f} times as long",
+                             fine_s.get<double>() / coarse_s.get<double>());
+    }
+    summary += ".";
+  } else {
+    summary = "The coarser search has no factor (" +
+              coarser.value(c::kStatus, std::string("not run")) +
+              "), so the factor's change with dx is not known.";
+  }
+  return mstch::map{{"rows", rows},
+                    {"summary", summary},
+                    {"folder", coarser.value(c::kFolder, std::string("coarser"))}};
+}
+
 // The monitored displacement at the end of each trial against its F; the failing trials marked.
 mstch::node curve_plot(const std::vector<Trial>& trials, const fs::path& folder) {
   render::LineChart chart;
@@ -334,6 +400,7 @@ fs::path write_fos_report(const fs::path& folder) {
       {"trials", rows},
       {"decisions", decisions},
       {"cost", mstch::map{{"rows", cost}}},
+      {"accuracy", accuracy_cost(manifest)},
       {"logs", fs::exists(folder / contract::kLogsFolder)},
   };
   const fs::path html = folder / contract::kReport;

@@ -186,6 +186,30 @@ bool fos_trial_decided(const fs::path& fos_folder, double factor, const std::str
   return in && text.str() == resolved;
 }
 
+namespace {
+
+// fos.json's `coarser` block, from DIR/coarser/fos.json as far as that search has come.
+json coarser_block(const fs::path& folder, double dx) {
+  namespace c = keys::coarser;
+  json block = {{c::kFolder, keys::kCoarserFolder}, {c::kDx, dx},
+                {c::kStatus, "not run"},            {c::kFos, nullptr},
+                {c::kBracketWidth, nullptr},        {c::kTrialCount, 0},
+                {c::kTotalWallSeconds, nullptr}};
+  std::ifstream in(folder / keys::kCoarserFolder / contract::kFosManifest);
+  if (!in) return block;
+  const json m = json::parse(in, nullptr, false);
+  if (m.is_discarded() || !m.is_object()) return block;
+  block[c::kStatus] = m.value(keys::kStatus, std::string("unknown"));
+  block[c::kFos] = m.value(keys::kFos, json(nullptr));
+  const json bracket = m.value(keys::kBracket, json(nullptr));
+  if (bracket.is_object()) block[c::kBracketWidth] = bracket.value(keys::bracket::kWidth, json());
+  block[c::kTrialCount] = m.value(keys::kTrials, json::array()).size();
+  block[c::kTotalWallSeconds] = m.value(keys::kTotalWallSeconds, json(nullptr));
+  return block;
+}
+
+}  // namespace
+
 json fos_manifest(const FosRecord& r, const fs::path& folder) {
   const FosSearch& s = r.search;
   json trials = json::array();
@@ -229,6 +253,8 @@ json fos_manifest(const FosRecord& r, const fs::path& folder) {
                    : json("The outcome is not monotonic in F: " + text +
                           ". The bracket is taken above the largest standing trial.");
   m[keys::kLimitEquilibrium] = limit_equilibrium(trials, folder);
+  m[keys::kDx] = r.dx > 0.0 ? json(r.dx) : json(nullptr);
+  m[keys::kCoarser] = r.coarser_dx > 0.0 ? coarser_block(folder, r.coarser_dx) : json(nullptr);
   return m;
 }
 

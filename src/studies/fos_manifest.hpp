@@ -34,6 +34,8 @@ struct FosRecord {
   FosSearch search;
   // A trial of the last round ran and left no verdict: the search cannot go on.
   std::vector<double> without_verdict;
+  double dx = 0.0;          // the trials' particle spacing, m
+  double coarser_dx = 0.0;  // the companion search's in DIR/coarser/; 0: none
 };
 
 nlohmann::json fos_manifest(const FosRecord& record, const std::filesystem::path& fos_folder);

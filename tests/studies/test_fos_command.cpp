@@ -126,8 +126,11 @@ json fake_summary(double factor, bool failed) {
 
 // The search run with fake trials that write their summaries into `folder`; fos.json written.
 json fake_search(const fs::path& folder, const FosSearchSettings& settings,
-                 const std::function<bool(double)>& fails) {
+                 const std::function<bool(double)>& fails, double dx = 0.0,
+                 double coarser_dx = 0.0) {
   FosRecord record{"fake_slope.toml", {"sph.dx=0.05"}, settings, {}, {}};
+  record.dx = dx;
+  record.coarser_dx = coarser_dx;
   record.search = run_fos_search(settings, [&](const std::vector<double>& factors) {
     std::vector<bool> failed;
     for (double f : factors) {
@@ -209,6 +212,41 @@ TEST(FosReport, AFakeSearchsReportShowsTheFactorItsTrialsAndTheirFilesNumbers) {
   testing::expect_clean_load(browser, dir);
 }
 
+// The companion search at 2 dx (DIR/coarser/, `--coarser 2`) stands beside this one: fos.json
+// copies its factor, bracket and time, and the report says how far the factor moved between
+// the two and how much longer the finer took, from those numbers (here F* = 1.4321 against
+// 1.5: by 1.4321 − 1.5 = −0.068, −4.5 %, each to the bracket's resolution).
+TEST(FosReport, TheCoarserSearchStandsBesideThisOneWithTheFactorsChangeAndTheTimeRatio) {
+  const fs::path dir = testing::scratch_dir("fos/coarser_report");
+  FosSearchSettings settings;
+  settings.jobs = 3;
+  const json coarse = fake_search(dir / fos::kCoarserFolder, settings,
+                                  [](double f) { return f >= 1.5; }, 0.1);
+  const json m =
+      fake_search(dir, settings, [](double f) { return f >= kThreshold; }, 0.05, 0.1);
+  const json& c = m[fos::kCoarser];
+  ASSERT_TRUE(c.is_object()) << m.dump(2);
+  EXPECT_EQ(c[fos::coarser::kStatus], fos::status::kFound);
+  EXPECT_EQ(c[fos::coarser::kFos], coarse[fos::kFos]);
+  EXPECT_EQ(c[fos::coarser::kTotalWallSeconds], coarse[fos::kTotalWallSeconds]);
+  EXPECT_EQ(c[fos::coarser::kTrialCount], coarse[fos::kTrials].size());
+  EXPECT_DOUBLE_EQ(m[fos::kDx].get<double>(), 0.05);
+  EXPECT_NEAR(coarse[fos::kFos].get<double>(), 1.5, 0.01);
+
+  ASSERT_EQ(run_sphwall("report " + dir.string()).exit_code, contract::kOk);
+  const std::string html = testing::read_text(dir / contract::kReport);
+  const double fine = m[fos::kFos].get<double>(), rough = coarse[fos::kFos].get<double>();
+  const std::string moved = fmt::format(
+      "From dx = 0.1 m to 0.05 m the factor moved by {:+.4f} ({:+.1f} %)", fine - rough,
+      100.0 * (fine - rough) / rough);
+  EXPECT_NE(html.find(moved), std::string::npos) << html;
+  EXPECT_NE(html.find(fmt::format("the finer search took {:.1f} times as long",
+                                  m[fos::kTotalWallSeconds].get<double>() /
+                                      coarse[fos::kTotalWallSeconds].get<double>())),
+            std::string::npos);
+  EXPECT_NE(html.find("href=\"coarser/report.html\""), std::string::npos);
+}
+
 TEST(FosReport, ANonMonotonicOutcomeIsNamedInFosJsonAndTheReport) {
   const fs::path dir = testing::scratch_dir("fos/non_monotonic");
   FosSearchSettings settings;
@@ -254,7 +292,7 @@ TEST(FosReport, ARangeWhoseLowEndFailsSaysSoWithItsNumbers) {
 // 2.1667 in a bracket 2.5 wide, whose thirds are 0.8333 wide: two rounds of two trials at most.
 std::string small_search(const fs::path& out) {
   return "fos " + scene("fos_slope").string() + " -o " + out.string() +
-         " --tolerance 1.0 --jobs 2 --threads 1";
+         " --tolerance 1.0 --jobs 2 --threads 1 --coarser 0";
 }
 
 TEST(FosCommandEndToEnd, ASearchWritesItsTrialsFosJsonAndReportAndARerunSkipsThem) {
