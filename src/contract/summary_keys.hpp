@@ -282,6 +282,7 @@ inline constexpr char kReduceTime[] = "reduce_time_s";     // full strength befo
 inline constexpr char kRampTime[] = "ramp_time_s";         // F reached this long after
 inline constexpr char kWindow[] = "window_s";              // the final part judged
 inline constexpr char kGrowthLimit[] = "growth_limit_m";   // monitor growth allowed in the window
+inline constexpr char kDisplacementLimit[] = "displacement_limit_m";  // since t_r; 0: none
 inline constexpr char kMonitorPoint[] = "monitor_points";  // [[x, y], ...] as declared
 inline constexpr char kMonitorStart[] = "monitor_starts";  // of the particles followed, at t = 0
 // The largest distance a monitored particle has moved since t_r, at the end.
@@ -296,6 +297,7 @@ inline constexpr char kDecidedBy[] = "decided_by";     // one of decided::
 inline constexpr char kDecision[] = "decision";        // the rule that decided, with its numbers
 namespace decided {
 inline constexpr char kMonitorGrowth[] = "monitor_growth";  // still moving in the window
+inline constexpr char kMonitorDisplacement[] = "monitor_displacement";  // moved beyond the limit
 inline constexpr char kWallSliding[] = "wall_sliding";
 inline constexpr char kWallTilting[] = "wall_tilting";
 inline constexpr char kNumericalFailure[] = "numerical_failure";  // the run stopped (exit 3)

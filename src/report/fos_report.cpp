@@ -95,6 +95,8 @@ mstch::node criterion(const std::vector<Trial>& trials) {
         row("full reduction reached after", reduction::kRampTime, "s", 1.0),
         row("final window judged", reduction::kWindow, "s", 1.0),
         row("monitor growth allowed in the window", reduction::kGrowthLimit, "mm", 1e3),
+        row("monitor displacement allowed since t_r (0: no limit)", reduction::kDisplacementLimit,
+            "mm", 1e3),
         row("wall sliding limit |Δx|", reduction::kWallSlidingLimit, "mm", 1e3),
         row("wall tilt limit |Δθ|", reduction::kWallTiltLimit, "°", 1.0),
     };
@@ -103,11 +105,13 @@ mstch::node criterion(const std::vector<Trial>& trials) {
       if (m.is_string()) materials += (materials.empty() ? "" : ", ") + m.get<std::string>();
     }
     std::string effects;
-    bool artificial_stress = false;
+    mstch::node artificial_stress = false;
     for (const auto& e : t.summary.value(summary::kEffects, json::array())) {
       const std::string name = e.value(summary::effect::kName, std::string());
       effects += (effects.empty() ? "" : ", ") + name;
-      artificial_stress = artificial_stress || name == "artificial_stress";
+      if (name == "artificial_stress") {
+        artificial_stress = e.value(summary::effect::kReason, std::string());
+      }
     }
     return mstch::map{
         {"table", mstch::map{{"rows", rows}}},

@@ -53,6 +53,7 @@ nlohmann::json strength_reduction_outcome(const ReductionCriteria& trial, std::s
                         {r::kRampTime, spec.ramp_time},
                         {r::kWindow, c.window},
                         {r::kGrowthLimit, c.growth_limit},
+                        {r::kDisplacementLimit, c.displacement_limit},
                         {r::kMonitorPoint, points(c.monitor_points)},
                         {r::kMonitorStart, points(trial.monitor_starts)}};
   const double displacement = monitor_displacement.empty() ? 0.0 : monitor_displacement.back();
@@ -71,6 +72,12 @@ nlohmann::json strength_reduction_outcome(const ReductionCriteria& trial, std::s
         "a monitored particle moved {:.4g} m over the last {:g} s (limit {:g} m): it does not "
         "come to rest",
         growth, c.window, c.growth_limit);
+  } else if (c.displacement_limit > 0.0 && displacement > c.displacement_limit) {
+    decided_by = decided::kMonitorDisplacement;
+    decision = fmt::format(
+        "a monitored particle moved {:.4g} m since t = {:g} s (limit {:g} m): the soil slid, "
+        "though it moved only {:.4g} m over the last {:g} s",
+        displacement, spec.reduce_time, c.displacement_limit, growth, c.window);
   }
   if (trial.wall_height > 0.0 && !wall_dx.empty()) {
     const double slid = change_since(time, wall_dx, spec.reduce_time);

@@ -4,6 +4,8 @@
 // decides it:
 //   monitor growth  the monitored particle moved more than growth_limit over the final window
 //                   (its displacement has not come to rest: the model does not converge);
+//   monitor displacement  it moved more than displacement_limit (when > 0) since t_r, even if
+//                   it came to rest again: a slide that stopped;
 //   wall sliding    the first wall slid more than wall_sliding_limit × H since t_r;
 //   wall tilting    it tilted more than wall_tilt_limit since t_r.
 // A run stopped by a numerical failure failed too (decided by numerical_failure).

@@ -47,9 +47,11 @@ TEST(StrengthReductionCases, VerticalCutFactorIsWithinFivePercentOfTaylors) {
   const auto stands = trial("vertical_cut.toml", 1.39);
   EXPECT_FALSE(stands[reduction::kFailed].get<bool>()) << stands[reduction::kDecision];
   EXPECT_EQ(stands[reduction::kDecidedBy], reduction::decided::kAtRest);
+  // Failing, the cut slides more than 0.02 H = 8 cm (the case's displacement_limit), whether
+  // or not it still moves at the end.
   const auto fails = trial("vertical_cut.toml", 1.537);
   EXPECT_TRUE(fails[reduction::kFailed].get<bool>()) << fails[reduction::kDecision];
-  EXPECT_EQ(fails[reduction::kDecidedBy], reduction::decided::kMonitorGrowth);
+  EXPECT_GT(fails[reduction::kMonitorDisplacement].get<double>(), 0.08);
 }
 
 }  // namespace

@@ -92,18 +92,31 @@ TEST(EffectsByScene, ArtificialStressOnlyWithCohesionOrWhenListed) {
   expect_called_every_step(listed, "artificial_stress", 1, 1);
 }
 
-// A strength-reduction trial asks whether the soil stands, which the artificial stress biases
-// (docs/method.md §24: it lowered the vertical cut's factor from 1.459 to 1.307): it is left out
-// of a trial whatever the cohesion, and kept when the scene lists it.
-TEST(EffectsByScene, ArtificialStressLeftOutOfAStrengthReductionTrialUnlessListed) {
-  const std::string trial = std::string(kCohesive) + " --set 'fos.monitor=[[2.0, 1.0]]' --set fos.window=0.01";
+// A strength-reduction trial asks whether the soil stands, which the artificial stress at
+// ε = 0.5 biases (docs/method.md §6: the vertical cut's factor fell from 1.459 to 1.307, and at
+// F = 1 it crept 17 mm): a trial takes ε from epsilon_in_fos_trial (0.2), and says so.
+std::string effect_reason(const nlohmann::json& summary, const std::string& name) {
+  for (const auto& e : summary[keys::kEffects]) {
+    if (e[keys::effect::kName] == name) return e[keys::effect::kReason].get<std::string>();
+  }
+  return "";
+}
+
+TEST(EffectsByScene, ArtificialStressInAStrengthReductionTrialTakesItsOwnEpsilon) {
+  const std::string trial = std::string(kCohesive) +
+                            " --set 'fos.monitor=[[2.0, 1.0]]' --set fos.window=0.01";
   const auto implied = run_scene("backfill_no_wall.toml", "effects_cohesive_fos", trial);
   EXPECT_TRUE(has_effect(implied, "strength_reduction"));
-  EXPECT_FALSE(has_effect(implied, "artificial_stress"));
-  const auto listed = run_scene(
-      "backfill_no_wall.toml", "effects_cohesive_fos_listed",
-      trial + R"( --set 'effects=["gravity","artificial_viscosity","artificial_stress"]')");
-  expect_called_every_step(listed, "artificial_stress", 1, 1);
+  expect_called_every_step(implied, "artificial_stress", 1, 1);
+  EXPECT_EQ(effect_reason(implied, "artificial_stress"),
+            "implied by cohesion > 0; ε = 0.2, a strength-reduction trial's");
+  const auto chosen =
+      run_scene("backfill_no_wall.toml", "effects_cohesive_fos_epsilon",
+                trial + " --set artificial_stress.epsilon_in_fos_trial=0.5");
+  EXPECT_EQ(effect_reason(chosen, "artificial_stress"),
+            "implied by cohesion > 0; ε = 0.5, a strength-reduction trial's");
+  const auto run = run_scene("backfill_no_wall.toml", "effects_cohesive_run", kCohesive);
+  EXPECT_EQ(effect_reason(run, "artificial_stress"), "implied by cohesion > 0");
 }
 
 // With sph.fused_pair_passes = false each pair sum, and the stress update, is a pass and a

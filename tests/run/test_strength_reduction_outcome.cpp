@@ -59,6 +59,31 @@ TEST(StrengthReductionOutcome, GrowthOverTheFinalWindow) {
   EXPECT_FALSE(stands.contains(r::kWallDisplacement));  // no wall
 }
 
+// A slide that stops: 0.05 (1 − e^{−(t − t_r)/0.2}) m comes to rest (2.8e-5 m over the last
+// second, within the growth limit), but it moved 0.05 (1 − e^{−12.5}) = 0.05 m since t_r: a
+// displacement limit of 4 cm fails it, one of 6 cm (or none, 0) lets it stand.
+TEST(StrengthReductionOutcome, ASlideThatStopsFailsByTheDisplacementLimit) {
+  const auto t = times();
+  std::vector<double> slid;
+  for (double x : t) slid.push_back(x < 1.5 ? 0.0 : 0.05 * (1.0 - std::exp(-(x - 1.5) / 0.2)));
+  ReductionCriteria c = criteria();
+  EXPECT_EQ(strength_reduction_outcome(c, t, slid, {}, {}, false)[r::kDecidedBy],
+            r::decided::kAtRest);
+  c.criterion.displacement_limit = 0.04;
+  const auto fails = strength_reduction_outcome(c, t, slid, {}, {}, false);
+  EXPECT_TRUE(fails[r::kFailed].get<bool>());
+  EXPECT_EQ(fails[r::kDecidedBy], r::decided::kMonitorDisplacement);
+  EXPECT_NEAR(fails[r::kMonitorDisplacement].get<double>(), 0.05 * (1.0 - std::exp(-12.5)),
+              1e-12);
+  EXPECT_EQ(fails[r::kDisplacementLimit].get<double>(), 0.04);
+  EXPECT_NE(fails[r::kDecision].get<std::string>().find("since t = 1.5 s (limit 0.04 m)"),
+            std::string::npos)
+      << fails[r::kDecision];
+  c.criterion.displacement_limit = 0.06;
+  EXPECT_EQ(strength_reduction_outcome(c, t, slid, {}, {}, false)[r::kDecidedBy],
+            r::decided::kAtRest);
+}
+
 // A wall of H = 4 m: the sliding limit is 0.01 H = 4 cm since t_r, the tilt limit 1°. A slide
 // of 5 cm after t_r fails the trial although the soil comes to rest; the wall's displacement
 // before t_r (settling) does not count.

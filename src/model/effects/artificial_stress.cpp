@@ -1,5 +1,7 @@
 #include "model/effects/artificial_stress.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "core/parallel.hpp"
@@ -61,32 +63,35 @@ namespace {
 void declare(Declarations& d) {
   d.real("epsilon", "-", "0.5", {0.0, 2.0},
          "ε of the Gray–Monaghan–Swift artificial stress R = −ε σ'/ρ² (tensile σ')");
+  d.real("epsilon_in_fos_trial", "-", "0.2", {0.0, 2.0},
+         "ε in a strength-reduction trial ([fos] with a monitor), where ε = 0.5 biases the "
+         "equilibrium tested (docs/method.md §6)");
   d.flag("implied_by_cohesion", true,
          "add the artificial stress when a material has cohesion (false: only if listed)");
   d.real("exponent", "-", "2.55", {1.0, 10.0},
          "n in f_ij = (W(r_ij)/W(dx))^n of the artificial stress");
 }
 
-// Cohesion lets the soil carry tension, which needs the artificial stress in a flow. A
-// strength-reduction trial is a question of equilibrium, which the term biases: it is left out
-// there unless listed (docs/method.md §6, §24).
+// Cohesion lets the soil carry tension, which needs the artificial stress.
 std::optional<std::string> implied(const Scene& scene) {
   bool cohesive = false;
   for (const auto& m : scene.materials) cohesive = cohesive || m.cohesion > 0.0;
-  if (!cohesive || !scene.section("artificial_stress").boolean("implied_by_cohesion") ||
-      is_strength_reduction_trial(scene)) {
+  if (!cohesive || !scene.section("artificial_stress").boolean("implied_by_cohesion")) {
     return std::nullopt;
   }
   return "implied by cohesion > 0";
 }
 
+// A strength-reduction trial asks whether the soil stands: it takes its own, smaller ε (§6).
 std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reason) {
   const Scene& scene = ctx.scene;
   const Section s = scene.section("artificial_stress");
   const auto kernel = make_kernel(scene.kernel, scene.smoothing_length());
-  return one_effect(std::make_unique<ArtificialStress>(s.real("epsilon"), s.real("exponent"),
-                                                       kernel->value(scene.dx)),
-                    reason);
+  const bool trial = is_strength_reduction_trial(scene);
+  const double epsilon = s.real(trial ? "epsilon_in_fos_trial" : "epsilon");
+  return one_effect(
+      std::make_unique<ArtificialStress>(epsilon, s.real("exponent"), kernel->value(scene.dx)),
+      trial ? fmt::format("{}; ε = {:g}, a strength-reduction trial's", reason, epsilon) : reason);
 }
 
 }  // namespace

@@ -114,6 +114,9 @@ void declare(Declarations& d) {
   d.real("growth_limit", "m", "0.01", {0.0, 1e9, true},
          "displacement of the monitored particle allowed over the final window of a standing "
          "trial");
+  d.real("displacement_limit", "m", "0.0", {0.0, 1e9},
+         "the trial fails if a monitored particle moved more than this since reduce_time, "
+         "even when it came to rest again (a slide that stopped); 0: no such limit");
   d.real("wall_sliding_limit", "-", "0.01", {0.0, 1e3, true},
          "a wall that slides more than this times its height after reduce_time fails the trial");
   d.real("wall_tilt_limit", "deg", "1.0", {0.0, 90.0, true},
@@ -169,8 +172,8 @@ std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reas
   StrengthReductionSpec spec{s.real("factor"), s.real("reduce_time"), s.real("ramp_time"),
                              reduced_materials(scene, s)};
   StrengthReductionCriterion criterion{s.points("monitor"), s.real("window"),
-                                       s.real("growth_limit"), s.real("wall_sliding_limit"),
-                                       s.real("wall_tilt_limit")};
+                                       s.real("growth_limit"), s.real("displacement_limit"),
+                                       s.real("wall_sliding_limit"), s.real("wall_tilt_limit")};
   const double judged_from = spec.reduce_time + spec.ramp_time;
   if (judged_from + criterion.window > scene.end_time * (1.0 + 1e-12)) {
     throw SceneError({{s.where("window"),

@@ -29,6 +29,7 @@ struct StrengthReductionCriterion {
   std::vector<Vec2> monitor_points;  // as declared
   double window = 0.5;               // s
   double growth_limit = 0.01;        // m
+  double displacement_limit = 0.0;   // m since t_r; 0: none
   double wall_sliding_limit = 0.01;  // × H
   double wall_tilt_limit = 1.0;      // deg
 };
