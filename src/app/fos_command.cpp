@@ -277,7 +277,8 @@ int fos_command(const FosOptions& o) {
       const fs::path file =
           o.emit == "slurm"
               ? write_slurm_script(pending, o.output,
-                                   "strength reduction " + o.scene.stem().string(), threads, again)
+                                   o.scene.stem().string(), threads, again,
+                                   "strength-reduction search")
               : write_parallel_jobs(pending, o.output, threads);
       write_text_atomically(o.output / contract::kFosManifest,
                             fos_manifest(record, o.output).dump(2) + "\n");

@@ -11,7 +11,8 @@ namespace sphwall {
 namespace fs = std::filesystem;
 
 fs::path write_slurm_script(const std::vector<const Variant*>& variants, const fs::path& folder,
-                            const std::string& title, int threads, const std::string& afterwards) {
+                            const std::string& title, int threads, const std::string& afterwards,
+                            const std::string& kind) {
   std::string job_name = "sphwall";
   for (char c : title) {
     if (std::isalnum(static_cast<unsigned char>(c)))
@@ -22,7 +23,7 @@ fs::path write_slurm_script(const std::vector<const Variant*>& variants, const f
   const fs::path logs = fs::absolute(folder / contract::kLogsFolder);
   std::string script = fmt::format(
       "#!/bin/bash\n"
-      "# {} variants of the sweep \"{}\": submit with `sbatch {}`.\n"
+      "# {} {} of the {} \"{}\": submit with `sbatch {}`.\n"
       "# Afterwards {} writes the report.\n"
       "#SBATCH --job-name={}\n"
       "#SBATCH --array=0-{}\n"
@@ -32,7 +33,7 @@ fs::path write_slurm_script(const std::vector<const Variant*>& variants, const f
       "mkdir -p {}\n"
       "export OMP_NUM_THREADS=${{SLURM_CPUS_PER_TASK:-{}}}\n"
       "commands=(\n",
-      variants.size(), title, shell_quote(fs::absolute(folder / contract::kSlurmScript).string()),
+      variants.size(), kind == "sweep" ? "variants" : "trials", kind, title, shell_quote(fs::absolute(folder / contract::kSlurmScript).string()),
       afterwards, job_name, variants.size() - 1, threads, shell_quote(logs.string()),
       shell_quote(logs.string()), threads);
   for (const Variant* v : variants) {
