@@ -1,7 +1,7 @@
 # The offscreen renderer: figures (frames, key frames and their panel, the movie, plots) of a
 # run drawn from its output folder alone (particles.pvd and its VTU frames, series.csv,
-# summary.json), through VTK into an OSMesa context, so that no display is needed; and the
-# comparison of a run's key frames with baseline images.
+# summary.json), through VTK into an OSMesa context, so that no display is needed (the movie
+# through FFmpeg's libraries); and the comparison of a run's key frames with baseline images.
 #
 # The top-level find_package(VTK) already defined every VTK target, but not the packages its
 # rendering modules link to (X11, GLEW, OpenGL, FreeType, ...). Found here, they must be global
@@ -15,6 +15,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${SPHWALL_RENDER_VTK_MODULES})
 list(TRANSFORM SPHWALL_RENDER_VTK_MODULES PREPEND "VTK::")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# The browser movie (webm_writer.cpp): FFmpeg's libraries, VP9 through libavcodec's libvpx.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
 add_library(sphwall_render STATIC
   animation.cpp
@@ -49,7 +51,9 @@ add_library(sphwall_render STATIC
   series_plots.cpp
   series_table.cpp
   speed_scale.cpp
+  theora_writer.cpp
   velocity_arrows.cpp
+  webm_writer.cpp
 )
 # Headers are included as "render/...", and the output folder's contract as
 # "contract/run_folder.hpp" (sphwall_contract: a view of src/contract/ alone).
@@ -59,7 +63,7 @@ target_compile_options(sphwall_render PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL
 # OSMesa comes before VTK so that the core gl* symbols resolve to OSMesa's.
 target_link_libraries(sphwall_render
   PUBLIC PkgConfig::OSMESA ${SPHWALL_RENDER_VTK_MODULES} ${CMAKE_DL_LIBS}
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::FFMPEG fmt::fmt nlohmann_json::nlohmann_json)
 # Registers VTK's OpenGL, FreeType, context and interaction implementations with its object
 # factories (vtkContextView makes an interactor: unused, but created).
 vtk_module_autoinit(TARGETS sphwall_render MODULES ${SPHWALL_RENDER_VTK_MODULES})

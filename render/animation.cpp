@@ -1,14 +1,16 @@
 #include "render/animation.hpp"
 
-#include <vtkNew.h>
-#include <vtkOggTheoraWriter.h>
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
-#include "render/partial_file.hpp"
+#include "contract/run_folder.hpp"
+#include "render/frame_progress.hpp"
 #include "render/png_file.hpp"
+#include "render/theora_writer.hpp"
+#include "render/webm_writer.hpp"
 
 namespace sphwall::render {
 
@@ -17,6 +19,24 @@ constexpr double kShortest = 5.0;  // s of movie
 constexpr double kLongest = 20.0;
 constexpr int kSlowestRate = 1;  // frames a second
 constexpr int kFastestRate = 30;
+
+// Reads each PNG in turn into `writer` (WebmWriter or TheoraWriter), then finishes the file.
+template <typename Writer>
+void encode_frames(Writer& writer, const std::vector<std::filesystem::path>& pngs,
+                   std::FILE* progress_out) {
+  FrameProgress progress(pngs.size(), progress_out, "encoding frame");
+  for (std::size_t k = 0; k < pngs.size(); ++k) {
+    writer.add_frame(as_rgb(read_png(pngs[k])));
+    progress.frame_done(k + 1);
+  }
+  writer.finish();
+}
+
+ImageSize size_of(vtkImageData* image) {
+  int dims[3];
+  image->GetDimensions(dims);
+  return {dims[0], dims[1]};
+}
 }  // namespace
 
 int animation_frame_rate(std::size_t count, double interval) {
@@ -28,31 +48,26 @@ int animation_frame_rate(std::size_t count, double interval) {
   return std::clamp(rate, kSlowestRate, kFastestRate);
 }
 
+std::optional<MovieFormat> parse_movie_format(const std::string& name) {
+  if (name == "webm") return MovieFormat::webm;
+  if (name == "ogv") return MovieFormat::theora;
+  return std::nullopt;
+}
+
+const char* movie_file(MovieFormat format) {
+  return format == MovieFormat::webm ? contract::kAnimation : contract::kTheoraAnimation;
+}
+
 void write_animation(const std::vector<std::filesystem::path>& pngs, int rate,
-                     const std::filesystem::path& ogv) {
+                     const std::filesystem::path& movie, MovieFormat format, std::FILE* progress) {
   if (pngs.empty()) return;
-  PartialFile partial(ogv);
-  vtkNew<vtkOggTheoraWriter> writer;
-  writer->SetFileName(partial.path().c_str());
-  writer->SetRate(rate);
-  writer->SetQuality(2);    // the best: sharp particle edges and text
-  writer->SubsamplingOn();  // 4:2:0 chroma, the most widely decoded Theora format
-  bool started = false;
-  for (const auto& png : pngs) {
-    writer->SetInputData(as_rgb(read_png(png)));
-    if (!started) {
-      writer->Start();  // takes the frame size from the first input
-      started = true;
-    }
-    writer->Write();
-    if (writer->GetError() != 0) break;
+  if (format == MovieFormat::theora) {
+    TheoraWriter writer(movie, rate);
+    encode_frames(writer, pngs, progress);
+    return;
   }
-  writer->End();
-  if (writer->GetError() != 0) {
-    throw std::runtime_error("cannot encode " + ogv.string() + ": " +
-                             vtkGenericMovieWriter::GetStringFromErrorCode(writer->GetError()));
-  }
-  partial.commit();
+  WebmWriter writer(movie, size_of(read_png(pngs.front())), rate);
+  encode_frames(writer, pngs, progress);
 }
 
 }  // namespace sphwall::render

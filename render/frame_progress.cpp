@@ -5,13 +5,15 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 namespace sphwall::render {
 
-FrameProgress::FrameProgress(std::size_t total, std::FILE* out)
+FrameProgress::FrameProgress(std::size_t total, std::FILE* out, std::string label)
     : total_(total),
       out_(out),
-      terminal_(::isatty(::fileno(out)) != 0),
+      label_(std::move(label)),
+      terminal_(out != nullptr && ::isatty(::fileno(out)) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
 double FrameProgress::elapsed_seconds() const {
@@ -19,6 +21,7 @@ double FrameProgress::elapsed_seconds() const {
 }
 
 void FrameProgress::frame_done(std::size_t done) {
+  if (out_ == nullptr) return;
   const bool last = done >= total_;
   // Elsewhere than a terminal: a line per tenth of the frames (and the last), not per frame.
   const std::size_t tenth = std::max<std::size_t>(1, total_ / 10);
@@ -28,8 +31,8 @@ void FrameProgress::frame_done(std::size_t done) {
   const double elapsed = elapsed_seconds();
   const double eta =
       done > 0 ? elapsed * static_cast<double>(total_ - done) / static_cast<double>(done) : 0.0;
-  const std::string line =
-      fmt::format("frame {} of {}  elapsed {:.1f} s  ETA {:.1f} s", done, total_, elapsed, eta);
+  const std::string line = fmt::format("{} {} of {}  elapsed {:.1f} s  ETA {:.1f} s", label_, done,
+                                       total_, elapsed, eta);
   if (terminal_) {
     fmt::print(out_, "\r{}{}", line, last ? "\n" : "");
   } else {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -82,15 +83,21 @@ std::vector<std::filesystem::path> render_frames(const std::vector<FrameEntry>& 
 
 // Every frame at a rate from the frames' mean interval (animation.hpp).
 void write_run_animation(const std::vector<FrameEntry>& frames,
-                         const std::vector<std::filesystem::path>& pngs,
-                         const std::filesystem::path& ogv) {
+                         const std::vector<std::filesystem::path>& pngs, MovieFormat format,
+                         const std::filesystem::path& movie) {
   const double span = frames.back().time - frames.front().time;
   const double interval = frames.size() > 1 ? span / static_cast<double>(frames.size() - 1) : 0.0;
   const int rate = animation_frame_rate(frames.size(), interval);
-  write_animation(pngs, rate, ogv);
-  fmt::print(stderr, "animation, {} frame{} at {} a second ({:.1f} s): {}\n", pngs.size(),
-             pngs.size() == 1 ? "" : "s", rate, static_cast<double>(pngs.size()) / rate,
-             ogv.string());
+  const auto start = std::chrono::steady_clock::now();
+  write_animation(pngs, rate, movie, format, stderr);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print(stderr,
+             "animation, {} frame{} at {} a second ({:.1f} s) encoded in {:.1f} s, "
+             "{:.3f} s a frame: {}\n",
+             pngs.size(), pngs.size() == 1 ? "" : "s", rate,
+             static_cast<double>(pngs.size()) / rate, seconds,
+             seconds / static_cast<double>(pngs.size()), movie.string());
 }
 }  // namespace
 
@@ -99,6 +106,12 @@ int render_command(const RenderOptions& options) {
   if (!size) {
     fmt::print(stderr, "error: --size '{}': give width x height in pixels, e.g. 1600x900\n",
                options.size);
+    return contract::kBadInput;
+  }
+  const auto movie = parse_movie_format(options.movie);
+  if (!movie) {
+    fmt::print(stderr, "error: --movie '{}': give webm (VP9, plays in browsers) or ogv (Theora)\n",
+               options.movie);
     return contract::kBadInput;
   }
   std::optional<std::array<double, kKeyFrameCount>> key_times;
@@ -126,7 +139,7 @@ int render_command(const RenderOptions& options) {
       const auto pngs = render_frames(frames, info, style, out / contract::kFramesFolder);
       write_key_frames(choose_key_frames(frames, key_times), pngs, style.time_decimals,
                        out / contract::kFramesFolder);
-      write_run_animation(frames, pngs, out / contract::kAnimation);
+      write_run_animation(frames, pngs, *movie, out / movie_file(*movie));
       const ParticleFrame first = read_particle_frame(frames.front().file, info.wall_body_id);
       if (write_critical_surfaces(limit_equilibrium, first, frames.front().time, style,
                                   out / contract::kFramesFolder)) {

@@ -9,6 +9,8 @@ packages=(
   libeigen3-dev
   libvtk9-dev
   libosmesa6-dev
+  libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
+  ffmpeg
   libhdf5-dev
   libfmt-dev
   libgtest-dev libbenchmark-dev

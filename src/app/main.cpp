@@ -116,6 +116,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--key-frames", render.key_frames,
                          "four times (s) of the key frames, e.g. 0,0.2,0.7,0.84 (default: spread "
                          "evenly)");
+  render_cmd->add_option("--movie", render.movie,
+                         "webm (VP9, plays in browsers; the default) or ogv (Ogg Theora)");
 
   std::filesystem::path report_folder;
   auto* report_cmd = app.add_subcommand(

@@ -36,7 +36,8 @@ inline constexpr char kCheckpoint[] = "checkpoint.h5";
 // What `sphwall render`, `report` and `compare` add.
 inline constexpr char kFramesFolder[] = "frames";
 inline constexpr char kPlotsFolder[] = "plots";
-inline constexpr char kAnimation[] = "animation.ogv";
+inline constexpr char kAnimation[] = "animation.webm";       // VP9: browsers play it
+inline constexpr char kTheoraAnimation[] = "animation.ogv";  // instead, with --movie ogv
 inline constexpr char kKeyPanel[] = "key_panel.png";  // in frames/
 inline constexpr char kKeyFramePrefix[] = "key_";     // frames/key_a.png … key_d.png
 inline constexpr char kReport[] = "report.html";      // also a sweep's

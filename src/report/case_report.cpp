@@ -55,7 +55,9 @@ mstch::array file_links(const fs::path& folder) {
       {contract::kParticles, "particle series for ParaView (File → Open), frames in vtu/"},
       {contract::kSeriesCsv, "time series, one row per output step"},
       {contract::kSeriesHdf5, "the same time series in HDF5"},
-      {contract::kAnimation, "animation of the velocity field (Ogg Theora)"},
+      {contract::kAnimation, "animation of the velocity field (VP9 in WebM; plays in browsers)"},
+      {contract::kTheoraAnimation,
+       "animation of the velocity field (Ogg Theora; VLC, mpv, Firefox)"},
       {key_panel_file(), "the four key frames as one figure"},
   };
   mstch::array links;
@@ -118,8 +120,13 @@ fs::path write_case_report(const fs::path& run_folder, const std::optional<Paren
   if (parent) page["parent_link"] = mstch::map{{"href", parent->href}, {"label", parent->label}};
   if (fs::exists(run_folder / key_panel_file())) {
     mstch::map panel{{"src", key_panel_file()}};
+    // The movie in the page, the key panel its poster until it plays; a Theora movie (which
+    // Chromium does not play) only as a link.
     if (fs::exists(run_folder / contract::kAnimation)) {
-      panel["animation"] = mstch::map{{"href", std::string(contract::kAnimation)}};
+      panel["movie"] =
+          mstch::map{{"src", std::string(contract::kAnimation)}, {"poster", key_panel_file()}};
+    } else if (fs::exists(run_folder / contract::kTheoraAnimation)) {
+      panel["theora"] = mstch::map{{"href", std::string(contract::kTheoraAnimation)}};
     }
     page["key_panel"] = panel;
   }

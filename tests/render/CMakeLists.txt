@@ -1,8 +1,9 @@
 # Tests of the offscreen renderer (label "render"): frames against committed baseline images,
 # rendering with no display, the plots of a run with and without a wall, key frames, their
-# panel and the movie, `sphwall compare`, a tiny solver run rendered end to end against a
-# baseline (baselines/tiny_block/), the limit-equilibrium figures (the critical surfaces over
-# the first frame, the factors against g), and the renderer's pure helpers. The command tests
+# panel and the movie (read back with ffprobe and ffmpeg), `sphwall compare`, a tiny solver run
+# rendered end to end against a baseline (baselines/tiny_block/), the limit-equilibrium
+# figures (the critical surfaces over the first frame, the factors against g), and the
+# renderer's pure helpers. The command tests
 # run `sphwall render` on a copy of fixtures/wall_run, a tiny run (200 soil particles, two
 # frames) of cases/verification/wall_earth_pressure.toml made with
 #   sphwall run cases/verification/wall_earth_pressure.toml -o OUT --set sph.dx=0.1
@@ -18,6 +19,7 @@ add_executable(render_tests
   test_render_helpers.cpp
   test_render_key_frames.cpp
   test_render_limit_equilibrium.cpp
+  test_render_movie.cpp
   test_render_plots.cpp
 )
 # The shared helpers: this folder's and the command tests' (run_command.hpp).

@@ -1,6 +1,6 @@
 // The key frames of `sphwall render` and its movie: which frames are chosen (evenly spread, or
 // nearest the times asked for), key_a.png … key_d.png and their 2 × 2 panel at the expected
-// sizes, and OUT/animation.ogv as an Ogg stream.
+// sizes, and OUT/animation.webm: every frame, at the rate of the output interval.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "contract/run_folder.hpp"
+#include "movie_probe.hpp"
 #include "render/animation.hpp"
 #include "render/key_frames.hpp"
 #include "render/key_panel.hpp"
@@ -106,10 +107,17 @@ TEST(RenderKeyFrames, WritesKeyFramesPanelAndMovie) {
 
   const fs::path movie = run / contract::kAnimation;
   ASSERT_TRUE(fs::exists(movie)) << result.output;
-  const std::string bytes = contents(movie);
-  EXPECT_GT(bytes.size(), 1000u);
-  EXPECT_EQ(bytes.substr(0, 4), "OggS");
-  EXPECT_NE(bytes.find("theora"), std::string::npos);                // a Theora stream's header
+  EXPECT_EQ(contents(movie).substr(0, 4), "\x1a\x45\xdf\xa3");  // an EBML (Matroska, WebM) file
+  // Two frames 0.6 s apart: 1.2 s of real time; 5 s (the shortest movie) would need 0.4 frames
+  // a second, below the slowest rate, 1: so 2 frames in 2 s.
+  if (testing::have_program("ffprobe")) {
+    const auto facts = testing::probe_movie(movie);
+    ASSERT_TRUE(facts);
+    EXPECT_EQ(facts->codec, "vp9");
+    EXPECT_EQ(facts->frames, 2);
+    EXPECT_EQ(facts->frame_rate, "1/1");
+    EXPECT_NEAR(facts->duration, 2.0, 0.1);
+  }
   for (const auto& entry : fs::recursive_directory_iterator(run)) {  // no temporary file stays
     EXPECT_EQ(entry.path().string().find(contract::kTemporaryMarker), std::string::npos)
         << entry.path();

@@ -1,10 +1,12 @@
 # Tests of the HTML reports and sweeps (label "report"): the numbers of a report against the
-# run's files, the report in headless Chromium (screenshots in test-output/screenshots/), and
+# run's files, the report in headless Chromium (screenshots in test-output/screenshots/; its
+# movie played over the DevTools protocol), and
 # `sphwall sweep` run twice, emitting job lists, and refusing bad sweep files; `sphwall fos`.
 # The sweep tests lie with the studies' (../studies/), in this executable for its report and
 # browser helpers.
 add_executable(report_tests
   browser_check.cpp
+  devtools_browser.cpp
   report_checks.cpp
   test_case_report.cpp
   test_limit_equilibrium_cases.cpp

@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <sstream>
 
+#include "devtools_browser.hpp"
 #include "report_checks.hpp"
 
 namespace sphwall::testing {
@@ -48,6 +50,43 @@ constexpr const char* kProbe = R"(<script>
   });
 })();
 </script>)";
+
+// The movie probe, evaluated in the loaded page (a promise of a JSON string): takes the first
+// <video> (its src replaced by SOURCE when that is not empty) and reloads it with its listeners
+// in place; once it has current data (readyState >= 2) records readyState and duration and
+// plays it muted; "played" as soon as currentTime is a quarter of a second past where play()
+// left it,
+// "error" on a media error, "stalled" when neither happened in 20 s (real time).
+constexpr const char* kMovieProbe = R"(new Promise(function (resolve) {
+  var found = {outcome: 'no video', error_code: 0, ready_state: 0, duration: 0,
+               start_time: 0, later_time: 0};
+  function report(outcome) { found.outcome = outcome; resolve(JSON.stringify(found)); }
+  var video = document.querySelector('video');
+  if (!video) { report('no video'); return; }
+  var source = SOURCE;
+  if (source) video.setAttribute('src', source);
+  video.muted = true;
+  var begun = Date.now();
+  video.addEventListener('error', function () {
+    found.error_code = video.error ? video.error.code : -1;
+    report('error');
+  });
+  video.addEventListener('loadeddata', function () {
+    found.ready_state = video.readyState;
+    found.duration = video.duration;
+    video.play().then(function () {
+      found.start_time = video.currentTime;
+      (function watch() {
+        found.later_time = video.currentTime;
+        if (found.later_time >= found.start_time + 0.25) report('played');
+        else if (Date.now() - begun > 20000) report('stalled');
+        else setTimeout(watch, 50);
+      })();
+    }, function (e) { report('play() refused: ' + e); });
+  });
+  setTimeout(function () { found.ready_state = video.readyState; report('stalled'); }, 30000);
+  video.load();
+}))";
 
 struct Output {
   int status;
@@ -135,6 +174,63 @@ BrowserResult load_in_chromium(const fs::path& report, const fs::path& screensho
   fs::remove_all(profile);
   result.ran = fs::exists(screenshot);
   if (!result.ran) result.failure = "no screenshot was written";
+  return result;
+}
+
+MoviePlayback play_movie_in_chromium(const fs::path& report, const fs::path& profile,
+                                     const std::string& source) {
+  MoviePlayback result;
+  if (run("command -v chromium >/dev/null 2>&1").status != 0) {
+    result.failure = "chromium is not installed (scripts/setup.sh installs it)";
+    return result;
+  }
+  fs::remove_all(profile);
+  std::optional<nlohmann::json> value;
+  {
+    DevtoolsBrowser browser(profile);
+    if (!browser.started()) {
+      result.failure = "chromium did not start";
+      return result;
+    }
+    // A page of its own, attached to, loaded; then the probe, awaited (a loaded 2-core
+    // machine may take seconds to start the browser: the limits are generous).
+    const auto target = browser.call("Target.createTarget", {{"url", "about:blank"}});
+    if (!target || !target->contains("targetId")) {
+      result.failure = "no page: " + (target ? target->dump() : std::string("no reply"));
+      return result;
+    }
+    const auto attached = browser.call("Target.attachToTarget",
+                                       {{"targetId", (*target)["targetId"]}, {"flatten", true}});
+    if (!attached || !attached->contains("sessionId")) {
+      result.failure = "cannot attach to the page";
+      return result;
+    }
+    const std::string session = (*attached)["sessionId"];
+    browser.call("Page.enable", nlohmann::json::object(), session);
+    browser.call("Page.navigate", {{"url", "file://" + fs::absolute(report).string()}}, session);
+    if (!browser.wait_for_event("Page.loadEventFired", session, 60.0)) {
+      result.failure = "the report did not load in 60 s";
+      return result;
+    }
+    std::string probe = kMovieProbe;
+    probe.replace(probe.find("SOURCE"), 6, nlohmann::json(source).dump());
+    value = browser.call("Runtime.evaluate",
+                         {{"expression", probe}, {"awaitPromise", true}, {"returnByValue", true}},
+                         session, 60.0);
+  }
+  fs::remove_all(profile);
+  if (!value || !value->contains("result") || !(*value)["result"].contains("value")) {
+    result.failure = "the movie probe did not report: " + (value ? value->dump() : "no reply");
+    return result;
+  }
+  const auto found = nlohmann::json::parse((*value)["result"]["value"].get<std::string>());
+  result.ran = true;
+  result.outcome = found["outcome"].get<std::string>();
+  result.error_code = found["error_code"].get<int>();
+  result.ready_state = found["ready_state"].get<int>();
+  result.duration = found["duration"].is_number() ? found["duration"].get<double>() : 0.0;
+  result.start_time = found["start_time"].get<double>();
+  result.later_time = found["later_time"].get<double>();
   return result;
 }
 

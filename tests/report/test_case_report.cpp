@@ -1,7 +1,9 @@
 // The report of one run: every number in its tables equals the one in the run's files, it is
-// self-contained, and it opens in headless Chromium with no error and every image decoded.
+// self-contained, it opens in headless Chromium with no error and every image decoded, and its
+// movie plays there.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -90,11 +92,58 @@ TEST_F(CaseReport, ShowsEverySectionAReviewerNeeds) {
   EXPECT_NE(html_.find("src=\"frames/key_panel.png\""), std::string::npos);
   EXPECT_NE(html_.find("src=\"plots/wall_displacement.png\""), std::string::npos);
   EXPECT_NE(html_.find("href=\"particles.pvd\""), std::string::npos);
-  EXPECT_NE(html_.find("href=\"animation.ogv\""), std::string::npos);
+  EXPECT_NE(html_.find("<video controls preload=\"metadata\" src=\"animation.webm\" "
+                       "poster=\"frames/key_panel.png\">"),
+            std::string::npos);
   for (const auto& e : summary_[keys::kEffects]) {
     const std::string name = e[keys::effect::kName].get<std::string>();
     EXPECT_NE(html_.find("<code>" + name + "</code>"), std::string::npos) << name;
   }
+}
+
+// The run writes a frame every 0.1 s to t = 0.5 s: 6 frames, 0.6 s of real time, slowed to the
+// shortest movie (5 s) at lround(6 / 5) = 1 frame a second: 6 s. In headless Chromium the
+// report's <video> must load (readyState 2, HAVE_CURRENT_DATA, or more), last 6 s within 10 %,
+// and move on (a quarter of a second at least) once played.
+TEST_F(CaseReport, ItsMoviePlaysInChromium) {
+  std::size_t frames = 0;
+  for (const auto& entry : fs::directory_iterator(folder_ / contract::kFramesFolder)) {
+    frames += entry.path().filename().string().rfind("frame_", 0) == 0 ? 1 : 0;
+  }
+  ASSERT_EQ(frames, 6u);
+  const auto movie = testing::play_movie_in_chromium(folder_ / contract::kReport,
+                                                     folder_ / "movie-chromium-profile");
+  if (!movie.ran && movie.failure.find("not installed") != std::string::npos) {
+    GTEST_SKIP() << movie.failure;
+  }
+  ASSERT_TRUE(movie.ran) << movie.failure;
+  std::printf("in Chromium: %s, readyState %d, duration %.3f s, currentTime %.3f -> %.3f s\n",
+              movie.outcome.c_str(), movie.ready_state, movie.duration, movie.start_time,
+              movie.later_time);
+  EXPECT_EQ(movie.outcome, "played") << "media error " << movie.error_code;
+  EXPECT_GE(movie.ready_state, 2);
+  EXPECT_NEAR(movie.duration, 6.0, 0.6);
+  EXPECT_GE(movie.later_time - movie.start_time, 0.25);
+}
+
+// Why the movie is WebM: the same report with its <video> given the Theora movie instead does
+// not play in Chromium (it has dropped Theora: media error 4, MEDIA_ERR_SRC_NOT_SUPPORTED).
+// This also shows the probe above can fail.
+TEST_F(CaseReport, ATheoraMovieDoesNotPlayInChromium) {
+  const auto theora = run_sphwall("render " + folder_.string() + " --size 320x180 --movie ogv");
+  ASSERT_EQ(theora.exit_code, contract::kOk) << theora.output;
+  ASSERT_TRUE(fs::exists(folder_ / contract::kTheoraAnimation));
+  const auto movie = testing::play_movie_in_chromium(
+      folder_ / contract::kReport, folder_ / "movie-chromium-profile", contract::kTheoraAnimation);
+  if (!movie.ran && movie.failure.find("not installed") != std::string::npos) {
+    GTEST_SKIP() << movie.failure;
+  }
+  ASSERT_TRUE(movie.ran) << movie.failure;
+  std::printf("in Chromium: %s, media error %d, readyState %d\n", movie.outcome.c_str(),
+              movie.error_code, movie.ready_state);
+  EXPECT_NE(movie.outcome, "played");
+  EXPECT_EQ(movie.outcome, "error");
+  EXPECT_EQ(movie.error_code, 4);
 }
 
 TEST_F(CaseReport, MarksEachDesignCheckPassOrFailByItsMinimum) {
