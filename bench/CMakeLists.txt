@@ -5,11 +5,23 @@ find_package(benchmark REQUIRED)
 # gl_shims.cpp must live in the executable, which exports its symbols (as sphwall does).
 add_executable(render_frame_bench
   render_frame_bench.cpp
+  synthetic_frame.cpp
   ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp
 )
 target_compile_options(render_frame_bench PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
 target_link_libraries(render_frame_bench PRIVATE sphwall_render VTK::IOCore benchmark::benchmark)
 set_target_properties(render_frame_bench PROPERTIES ENABLE_EXPORTS ON)
+
+# The movie's encoding time a frame at 1600×900 (WebM from PNGs, from memory; Theora), from 30
+# frames of the same synthetic run drawn once.
+add_executable(movie_encode_bench
+  movie_encode_bench.cpp
+  synthetic_frame.cpp
+  ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp
+)
+target_compile_options(movie_encode_bench PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
+target_link_libraries(movie_encode_bench PRIVATE sphwall_render VTK::IOCore benchmark::benchmark)
+set_target_properties(movie_encode_bench PROPERTIES ENABLE_EXPORTS ON)
 
 # Solver throughput: the column collapse at 5k–320k particles on 1 and 2 threads, results as
 # JSON (scripts/bench.sh runs it into build/bench/results.json).

@@ -1,124 +1,25 @@
 // How long the renderer takes for one frame of a run of 20,000 particles at the default
-// 1600×900: a synthetic VTU frame (a soil block of 18,000 particles sliding towards a wall,
-// ground, back boundary and wall) written once to a temporary folder, then
+// 1600×900: a synthetic VTU frame (synthetic_frame.hpp: a soil block of 18,000 particles
+// sliding towards a wall, ground, back boundary and wall) written once to a temporary folder,
+// then
 // - BM_ReadAndRenderFrame: read the VTU, draw it, write the PNG: what `sphwall render` does for
 //   each frame;
 // - BM_RenderFrame: draw and write an already read frame.
 // Times are wall-clock (llvmpipe draws on threads of its own); s_per_frame is the figure.
 #include <benchmark/benchmark.h>
-#include <unistd.h>
-#include <vtkCellArray.h>
-#include <vtkDoubleArray.h>
-#include <vtkIntArray.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridWriter.h>
-#include <vtkZLibDataCompressor.h>
+#include <vtkPolyData.h>
 
-#include <cmath>
 #include <filesystem>
-#include <string>
 
 #include "render/frame_renderer.hpp"
 #include "render/particle_frame.hpp"
-#include "render/scene_framing.hpp"
-#include "render/speed_scale.hpp"
+#include "synthetic_frame.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace sphwall::render;
-
-constexpr double kDx = 0.05;  // m
-constexpr int kWallBodyId = 3;
-constexpr ImageSize kImage{1600, 900};
-
-// Appends a rectangle of `columns` × `rows` particles from (x0, y0), kind and body as given.
-struct FrameBuilder {
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkDoubleArray> velocity;
-  vtkNew<vtkIntArray> kind;
-  vtkNew<vtkIntArray> body_id;
-
-  FrameBuilder() {
-    points->SetDataTypeToDouble();
-    velocity->SetName("velocity");
-    velocity->SetNumberOfComponents(3);
-    kind->SetName("kind");
-    body_id->SetName("body_id");
-  }
-
-  void add_block(double x0, double y0, int columns, int rows, int particle_kind, int body) {
-    for (int j = 0; j < rows; ++j) {
-      for (int i = 0; i < columns; ++i) {
-        const double x = x0 + (i + 0.5) * kDx, y = y0 + (j + 0.5) * kDx;
-        points->InsertNextPoint(x, y, 0.0);
-        double v[3] = {0.0, 0.0, 0.0};
-        if (particle_kind == 0) {
-          // A slip towards the wall: fastest at the top of the block near its front.
-          const double s = (i + 0.5) / columns, h = (j + 0.5) / rows;
-          v[0] = 0.3 * s * h;
-          v[1] = -0.15 * s * s;
-        }
-        velocity->InsertNextTuple(v);
-        kind->InsertNextValue(particle_kind);
-        body_id->InsertNextValue(body);
-      }
-    }
-  }
-
-  void write(const fs::path& vtu) {
-    vtkNew<vtkUnstructuredGrid> grid;
-    grid->SetPoints(points);
-    vtkNew<vtkCellArray> cells;
-    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) cells->InsertNextCell(1, &i);
-    grid->SetCells(VTK_VERTEX, cells);
-    grid->GetPointData()->AddArray(velocity);
-    grid->GetPointData()->AddArray(kind);
-    grid->GetPointData()->AddArray(body_id);
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetFileName(vtu.c_str());
-    writer->SetInputData(grid);
-    writer->SetDataModeToAppended();
-    vtkNew<vtkZLibDataCompressor> compressor;
-    writer->SetCompressor(compressor);
-    writer->Write();
-  }
-};
-
-// 18,000 soil, 1,200 ground, 400 back boundary and 400 wall particles: 20,000.
-fs::path write_synthetic_frame(const fs::path& folder) {
-  FrameBuilder b;
-  b.add_block(0.0, 0.0, 200, 90, 0, 0);            // soil, 10 m × 4.5 m
-  b.add_block(-0.2, 0.0, 4, 100, 1, 1);            // back boundary
-  b.add_block(-0.2, -0.2, 300, 4, 1, 2);           // ground
-  b.add_block(10.0, 0.0, 20, 20, 1, kWallBodyId);  // wall, 1 m × 1 m
-  const fs::path vtu = folder / "particles_000000.vtu";
-  b.write(vtu);
-  return vtu;
-}
-
-// A temporary folder for the frame and the PNGs, removed afterwards.
-struct ScratchFolder {
-  fs::path path =
-      fs::temp_directory_path() / ("sphwall_render_bench_" + std::to_string(::getpid()));
-  ScratchFolder() { fs::create_directories(path); }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-FrameStyle style_for(const ParticleFrame& frame) {
-  FrameStyle style;
-  style.size = kImage;
-  style.framing = frame_scene(frame.bounds, kImage, ImageMargins{});
-  style.speed = speed_scale({robust_peak_speed(frame.soil)});
-  style.dx = kDx;
-  return style;
-}
+using namespace sphwall::bench;
 
 void report_seconds_per_frame(benchmark::State& state) {
   state.counters["s_per_frame"] =

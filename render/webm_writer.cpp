@@ -3,7 +3,8 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
-#include <libavutil/opt.h>
+#include <libavutil/dict.h>
+#include <libavutil/log.h>
 #include <libswscale/swscale.h>
 }
 #include <vtkImageData.h>
@@ -84,6 +85,9 @@ struct WebmWriter::Encoder {
 
   Encoder(const std::filesystem::path& webm, ImageSize frame, int rate)
       : target(webm), partial(webm), frame_size(frame), size(even_movie_size(frame)) {
+    // FFmpeg logs to stderr: only its errors (not libvpx's version banner at every movie);
+    // failures also come back as codes, turned into exceptions below.
+    av_log_set_level(AV_LOG_ERROR);
     check(avformat_alloc_output_context2(&format, nullptr, "webm", partial.path().c_str()),
           "no WebM muxer");
     const AVCodec* vp9 = avcodec_find_encoder_by_name("libvpx-vp9");

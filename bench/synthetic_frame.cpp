@@ -1,0 +1,116 @@
+#include "synthetic_frame.hpp"
+
+#include <unistd.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkZLibDataCompressor.h>
+
+#include <string>
+
+#include "render/scene_framing.hpp"
+#include "render/speed_scale.hpp"
+
+namespace sphwall::bench {
+
+namespace fs = std::filesystem;
+using namespace sphwall::render;
+
+namespace {
+
+// Appends a rectangle of `columns` × `rows` particles from (x0, y0), kind and body as given.
+struct FrameBuilder {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> velocity;
+  vtkNew<vtkIntArray> kind;
+  vtkNew<vtkIntArray> body_id;
+
+  FrameBuilder() {
+    points->SetDataTypeToDouble();
+    velocity->SetName("velocity");
+    velocity->SetNumberOfComponents(3);
+    kind->SetName("kind");
+    body_id->SetName("body_id");
+  }
+
+  // `step` > 0 moves the soil on: each particle by `step` times its velocity × 0.1 s.
+  void add_block(double x0, double y0, int columns, int rows, int particle_kind, int body,
+                 int step = 0) {
+    for (int j = 0; j < rows; ++j) {
+      for (int i = 0; i < columns; ++i) {
+        double x = x0 + (i + 0.5) * kDx, y = y0 + (j + 0.5) * kDx;
+        double v[3] = {0.0, 0.0, 0.0};
+        if (particle_kind == 0) {
+          // A slip towards the wall: fastest at the top of the block near its front.
+          const double s = (i + 0.5) / columns, h = (j + 0.5) / rows;
+          v[0] = 0.3 * s * h;
+          v[1] = -0.15 * s * s;
+          x += 0.1 * step * v[0];
+          y += 0.1 * step * v[1];
+        }
+        points->InsertNextPoint(x, y, 0.0);
+        velocity->InsertNextTuple(v);
+        kind->InsertNextValue(particle_kind);
+        body_id->InsertNextValue(body);
+      }
+    }
+  }
+
+  void write(const fs::path& vtu) {
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->SetPoints(points);
+    vtkNew<vtkCellArray> cells;
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) cells->InsertNextCell(1, &i);
+    grid->SetCells(VTK_VERTEX, cells);
+    grid->GetPointData()->AddArray(velocity);
+    grid->GetPointData()->AddArray(kind);
+    grid->GetPointData()->AddArray(body_id);
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetFileName(vtu.c_str());
+    writer->SetInputData(grid);
+    writer->SetDataModeToAppended();
+    vtkNew<vtkZLibDataCompressor> compressor;
+    writer->SetCompressor(compressor);
+    writer->Write();
+  }
+};
+
+}  // namespace
+
+// 18,000 soil, 1,200 ground, 400 back boundary and 400 wall particles: 20,000.
+fs::path write_synthetic_frame(const fs::path& folder, int step) {
+  FrameBuilder b;
+  b.add_block(0.0, 0.0, 200, 90, 0, 0, step);      // soil, 10 m × 4.5 m
+  b.add_block(-0.2, 0.0, 4, 100, 1, 1);            // back boundary
+  b.add_block(-0.2, -0.2, 300, 4, 1, 2);           // ground
+  b.add_block(10.0, 0.0, 20, 20, 1, kWallBodyId);  // wall, 1 m × 1 m
+  const fs::path vtu = folder / ("particles_" + std::to_string(step) + ".vtu");
+  b.write(vtu);
+  return vtu;
+}
+
+ScratchFolder::ScratchFolder()
+    : path(fs::temp_directory_path() / ("sphwall_render_bench_" + std::to_string(::getpid()))) {
+  fs::create_directories(path);
+}
+
+ScratchFolder::~ScratchFolder() {
+  std::error_code ignored;
+  fs::remove_all(path, ignored);
+}
+
+FrameStyle style_for(const ParticleFrame& frame) {
+  FrameStyle style;
+  style.size = kImage;
+  style.framing = frame_scene(frame.bounds, kImage, ImageMargins{});
+  style.speed = speed_scale({robust_peak_speed(frame.soil)});
+  style.dx = kDx;
+  return style;
+}
+
+}  // namespace sphwall::bench
