@@ -120,8 +120,9 @@ fs::path write_case_report(const fs::path& run_folder, const std::optional<Paren
   if (parent) page["parent_link"] = mstch::map{{"href", parent->href}, {"label", parent->label}};
   if (fs::exists(run_folder / key_panel_file())) {
     mstch::map panel{{"src", key_panel_file()}};
-    // The movie in the page, the key panel its poster until it plays; a Theora movie (which
-    // Chromium does not play) only as a link.
+    // The movie in the page in place of the key panel, which is its poster until it plays (and
+    // the image shown where video is not); a Theora movie (which Chromium does not play) only
+    // as a link under the panel.
     if (fs::exists(run_folder / contract::kAnimation)) {
       panel["movie"] =
           mstch::map{{"src", std::string(contract::kAnimation)}, {"poster", key_panel_file()}};
