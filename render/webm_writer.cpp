@@ -73,13 +73,6 @@ struct WebmWriter::Encoder {
   ImageSize frame_size;
   ImageSize size;
   FfmpegHandles av;  // after `partial`: the file is closed before its temporary name goes
-  AVFormatContext*& format = av.format;
-  AVCodecContext*& codec = av.codec;
-  AVStream*& stream = av.stream;
-  SwsContext*& scaler = av.scaler;
-  AVFrame*& picture = av.picture;
-  AVPacket*& packet = av.packet;
-  bool& file_open = av.file_open;
   std::vector<unsigned char> rgb;  // a frame top-down, padded to `size`
   std::int64_t next_pts = 0;
 
@@ -88,51 +81,53 @@ struct WebmWriter::Encoder {
     // FFmpeg logs to stderr: only its errors (not libvpx's version banner at every movie);
     // failures also come back as codes, turned into exceptions below.
     av_log_set_level(AV_LOG_ERROR);
-    check(avformat_alloc_output_context2(&format, nullptr, "webm", partial.path().c_str()),
+    check(avformat_alloc_output_context2(&av.format, nullptr, "webm", partial.path().c_str()),
           "no WebM muxer");
     const AVCodec* vp9 = avcodec_find_encoder_by_name("libvpx-vp9");
     if (vp9 == nullptr) fail("FFmpeg has no libvpx-vp9 encoder");
-    stream = avformat_new_stream(format, nullptr);
-    codec = avcodec_alloc_context3(vp9);
-    if (stream == nullptr || codec == nullptr) fail("out of memory");
-    codec->width = size.width;
-    codec->height = size.height;
-    codec->pix_fmt = AV_PIX_FMT_YUV420P;
-    codec->time_base = AVRational{1, rate};
-    codec->framerate = AVRational{rate, 1};
-    codec->gop_size = kKeyFrameSeconds * rate;
-    codec->thread_count = kThreads;
-    codec->bit_rate = 0;  // with crf: constant quality
+    av.stream = avformat_new_stream(av.format, nullptr);
+    av.codec = avcodec_alloc_context3(vp9);
+    if (av.stream == nullptr || av.codec == nullptr) fail("out of memory");
+    av.codec->width = size.width;
+    av.codec->height = size.height;
+    av.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+    av.codec->time_base = AVRational{1, rate};
+    av.codec->framerate = AVRational{rate, 1};
+    av.codec->gop_size = kKeyFrameSeconds * rate;
+    av.codec->thread_count = kThreads;
+    av.codec->bit_rate = 0;  // with crf: constant quality
     // libswscale's RGB to YUV is BT.601 in the limited range: say so, for players to invert.
-    codec->colorspace = AVCOL_SPC_BT470BG;
-    codec->color_range = AVCOL_RANGE_MPEG;
-    if ((format->oformat->flags & AVFMT_GLOBALHEADER) != 0) {
-      codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    av.codec->colorspace = AVCOL_SPC_BT470BG;
+    av.codec->color_range = AVCOL_RANGE_MPEG;
+    if ((av.format->oformat->flags & AVFMT_GLOBALHEADER) != 0) {
+      av.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     }
     AVDictionary* options = nullptr;
     av_dict_set(&options, "deadline", kDeadline, 0);
     av_dict_set(&options, "cpu-used", kSpeed, 0);
     av_dict_set(&options, "crf", kQuality, 0);
     av_dict_set(&options, "row-mt", "1", 0);
-    const int opened = avcodec_open2(codec, vp9, &options);
+    const int opened = avcodec_open2(av.codec, vp9, &options);
     av_dict_free(&options);
     check(opened, "cannot open the VP9 encoder");
-    check(avcodec_parameters_from_context(stream->codecpar, codec), "codec parameters");
-    stream->time_base = codec->time_base;
-    stream->avg_frame_rate = codec->framerate;
-    check(avio_open(&format->pb, partial.path().c_str(), AVIO_FLAG_WRITE), "cannot open");
-    file_open = true;
-    check(avformat_write_header(format, nullptr), "cannot write the header");
+    check(avcodec_parameters_from_context(av.stream->codecpar, av.codec), "codec parameters");
+    av.stream->time_base = av.codec->time_base;
+    av.stream->avg_frame_rate = av.codec->framerate;
+    check(avio_open(&av.format->pb, partial.path().c_str(), AVIO_FLAG_WRITE),
+          "cannot open the file");
+    av.file_open = true;
+    check(avformat_write_header(av.format, nullptr), "cannot write the header");
 
-    scaler = sws_getContext(size.width, size.height, AV_PIX_FMT_RGB24, size.width, size.height,
-                            AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
-    picture = av_frame_alloc();
-    packet = av_packet_alloc();
-    if (scaler == nullptr || picture == nullptr || packet == nullptr) fail("out of memory");
-    picture->format = codec->pix_fmt;
-    picture->width = size.width;
-    picture->height = size.height;
-    check(av_frame_get_buffer(picture, 0), "no frame buffer");
+    av.scaler = sws_getContext(size.width, size.height, AV_PIX_FMT_RGB24, size.width, size.height,
+                               AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+    av.picture = av_frame_alloc();
+    av.packet = av_packet_alloc();
+    if (av.scaler == nullptr || av.picture == nullptr || av.packet == nullptr)
+      fail("out of memory");
+    av.picture->format = av.codec->pix_fmt;
+    av.picture->width = size.width;
+    av.picture->height = size.height;
+    check(av_frame_get_buffer(av.picture, 0), "no frame buffer");
     rgb.resize(static_cast<std::size_t>(size.width) * size.height * 3);
   }
 
@@ -166,33 +161,33 @@ struct WebmWriter::Encoder {
 
   // Sends a frame (nullptr: the end) and writes every packet the encoder has ready.
   void encode(AVFrame* frame) {
-    check(avcodec_send_frame(codec, frame), "encoding failed");
+    check(avcodec_send_frame(av.codec, frame), "encoding failed");
     for (;;) {
-      const int received = avcodec_receive_packet(codec, packet);
+      const int received = avcodec_receive_packet(av.codec, av.packet);
       if (received == AVERROR(EAGAIN) || received == AVERROR_EOF) return;
       check(received, "encoding failed");
-      if (packet->duration == 0) packet->duration = 1;  // one frame, in the codec's time base
-      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
-      packet->stream_index = stream->index;
-      check(av_interleaved_write_frame(format, packet), "cannot write");
+      if (av.packet->duration == 0) av.packet->duration = 1;  // one frame, in the codec's time base
+      av_packet_rescale_ts(av.packet, av.codec->time_base, av.stream->time_base);
+      av.packet->stream_index = av.stream->index;
+      check(av_interleaved_write_frame(av.format, av.packet), "cannot write");
     }
   }
 
   void add(vtkImageData* image) {
     copy_top_down(image);
-    check(av_frame_make_writable(picture), "no frame buffer");
+    check(av_frame_make_writable(av.picture), "no frame buffer");
     const std::uint8_t* planes[1] = {rgb.data()};
     const int strides[1] = {3 * size.width};
-    sws_scale(scaler, planes, strides, 0, size.height, picture->data, picture->linesize);
-    picture->pts = next_pts++;
-    encode(picture);
+    sws_scale(av.scaler, planes, strides, 0, size.height, av.picture->data, av.picture->linesize);
+    av.picture->pts = next_pts++;
+    encode(av.picture);
   }
 
   void finish() {
     encode(nullptr);
-    check(av_write_trailer(format), "cannot write the index");
-    check(avio_closep(&format->pb), "cannot close");
-    file_open = false;
+    check(av_write_trailer(av.format), "cannot write the index");
+    check(avio_closep(&av.format->pb), "cannot close");
+    av.file_open = false;
     partial.commit();
   }
 };

@@ -108,6 +108,7 @@ TEST(RenderKeyFrames, WritesKeyFramesPanelAndMovie) {
   const fs::path movie = run / contract::kAnimation;
   ASSERT_TRUE(fs::exists(movie)) << result.output;
   EXPECT_EQ(contents(movie).substr(0, 4), "\x1a\x45\xdf\xa3");  // an EBML (Matroska, WebM) file
+  EXPECT_NE(result.output.find("encoding frame 2 of 2"), std::string::npos) << result.output;
   // Two frames 0.6 s apart: 1.2 s of real time; 5 s (the shortest movie) would need 0.4 frames
   // a second, below the slowest rate, 1: so 2 frames in 2 s.
   if (testing::have_program("ffprobe")) {
