@@ -1,7 +1,9 @@
 // Headless Chromium driven over its DevTools protocol on a pipe (--remote-debugging-pipe: the
 // browser reads commands on its file descriptor 3 and writes replies and events on 4, each a
 // JSON message ended by a NUL byte). Unlike --dump-dom, the page then runs in real time for
-// as long as a script needs, and the test waits for exactly what it asked.
+// as long as a script needs, and the test waits for exactly what it asked. (With --dump-dom's
+// --virtual-time-budget, a 1600×900 VP9 movie loads, readyState 4, but its currentTime stays
+// at 0 after play(), while a 320×180 one advances with the virtual clock.)
 #pragma once
 
 #include <sys/types.h>
