@@ -28,6 +28,7 @@
 #include "render/series_plots.hpp"
 #include "render/series_table.hpp"
 #include "render/speed_scale.hpp"
+#include "render/webm_writer.hpp"
 
 namespace sphwall::render {
 
@@ -83,8 +84,8 @@ std::vector<std::filesystem::path> render_frames(const std::vector<FrameEntry>& 
 
 // Every frame at a rate from the frames' mean interval (animation.hpp).
 void write_run_animation(const std::vector<FrameEntry>& frames,
-                         const std::vector<std::filesystem::path>& pngs, MovieFormat format,
-                         const std::filesystem::path& movie) {
+                         const std::vector<std::filesystem::path>& pngs, ImageSize size,
+                         MovieFormat format, const std::filesystem::path& movie) {
   const double span = frames.back().time - frames.front().time;
   const double interval = frames.size() > 1 ? span / static_cast<double>(frames.size() - 1) : 0.0;
   const int rate = animation_frame_rate(frames.size(), interval);
@@ -98,6 +99,11 @@ void write_run_animation(const std::vector<FrameEntry>& frames,
              pngs.size(), pngs.size() == 1 ? "" : "s", rate,
              static_cast<double>(pngs.size()) / rate, seconds,
              seconds / static_cast<double>(pngs.size()), movie.string());
+  const ImageSize even = even_movie_size(size);
+  if (format == MovieFormat::webm && (even.width != size.width || even.height != size.height)) {
+    fmt::print(stderr, "  frames of {}x{} padded to {}x{} (VP9's 4:2:0 needs even sizes)\n",
+               size.width, size.height, even.width, even.height);
+  }
 }
 }  // namespace
 
@@ -139,7 +145,7 @@ int render_command(const RenderOptions& options) {
       const auto pngs = render_frames(frames, info, style, out / contract::kFramesFolder);
       write_key_frames(choose_key_frames(frames, key_times), pngs, style.time_decimals,
                        out / contract::kFramesFolder);
-      write_run_animation(frames, pngs, *movie, out / movie_file(*movie));
+      write_run_animation(frames, pngs, style.size, *movie, out / movie_file(*movie));
       const ParticleFrame first = read_particle_frame(frames.front().file, info.wall_body_id);
       if (write_critical_surfaces(limit_equilibrium, first, frames.front().time, style,
                                   out / contract::kFramesFolder)) {
