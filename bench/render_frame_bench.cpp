@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <string>
 
+#include "render/frame_plan.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/particle_frame.hpp"
 #include "render/scene_framing.hpp"
@@ -112,12 +113,13 @@ struct ScratchFolder {
 };
 
 FrameStyle style_for(const ParticleFrame& frame) {
-  FrameStyle style;
-  style.size = kImage;
-  style.framing = frame_scene(frame.bounds, kImage, ImageMargins{});
-  style.speed = speed_scale({robust_peak_speed(frame.soil)});
-  style.dx = kDx;
-  return style;
+  FramePlan plan;
+  plan.size = kImage;
+  plan.framing = frame_scene(frame.bounds, kImage, ImageMargins{});
+  plan.dx = kDx;
+  plan.run_peak_speed = robust_peak_speed(frame.soil);
+  plan.field_peak[0] = plan.run_peak_speed;
+  return frame_style(plan, kFields[0], ArrowScale{});
 }
 
 void report_seconds_per_frame(benchmark::State& state) {

@@ -18,14 +18,24 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(sphwall_render STATIC
   animation.cpp
+  arrow_scale.cpp
   chart_plotter.cpp
-  study_plot.cpp
+  colour_bar.cpp
   colour_map.cpp
+  colour_range.cpp
   compare_command.cpp
   critical_surfaces.cpp
   factor_plot.cpp
+  field_image.cpp
+  field_panels.cpp
+  figure_font.cpp
+  frame_field.cpp
+  frame_overlays.cpp
+  frame_plan.cpp
   frame_progress.cpp
   frame_renderer.cpp
+  frame_series.cpp
+  frames_sidecar.cpp
   image_canvas.cpp
   image_comparison.cpp
   image_size.cpp
@@ -42,6 +52,7 @@ add_library(sphwall_render STATIC
   png_file.cpp
   pvd_collection.cpp
   render_command.cpp
+  run_frame_drawing.cpp
   run_info.cpp
   scale_bar.cpp
   scene_framing.cpp
@@ -49,8 +60,16 @@ add_library(sphwall_render STATIC
   series_plots.cpp
   series_table.cpp
   speed_scale.cpp
+  splat_raster.cpp
+  study_plot.cpp
   velocity_arrows.cpp
+  wall_solid.cpp
 )
+# The figures' typeface (render/figure_font.hpp): DejaVu Sans of Debian's fonts-dejavu-core.
+find_file(SPHWALL_FIGURE_FONT DejaVuSans.ttf
+  PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/dejavu /usr/local/share/fonts
+  DOC "DejaVu Sans, the typeface of the figures (Debian: fonts-dejavu-core)" REQUIRED)
+target_compile_definitions(sphwall_render PRIVATE SPHWALL_FIGURE_FONT="${SPHWALL_FIGURE_FONT}")
 # Headers are included as "render/...", and the output folder's contract as
 # "contract/run_folder.hpp" (sphwall_contract: a view of src/contract/ alone).
 target_include_directories(sphwall_render PUBLIC ${PROJECT_SOURCE_DIR})

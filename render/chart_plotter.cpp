@@ -1,6 +1,7 @@
 #include "render/chart_plotter.hpp"
 
 #include <vtkAxis.h>
+#include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/figure_font.hpp"
 #include "render/nice_numbers.hpp"
 
 namespace sphwall::render {
@@ -31,6 +33,8 @@ constexpr double kTicks = 6.0;  // about as many intervals on an axis
 
 void style_axis(vtkAxis* axis, const std::string& title, int font_size) {
   axis->SetTitle(title);
+  use_figure_font(axis->GetTitleProperties());
+  use_figure_font(axis->GetLabelProperties());
   axis->GetTitleProperties()->SetFontSize(font_size);
   axis->GetTitleProperties()->BoldOff();
   axis->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
@@ -122,6 +126,8 @@ ChartPlotter::ChartPlotter(ImageSize size)
 void ChartPlotter::plot(const LineChart& chart, const std::filesystem::path& png) {
   vtkNew<vtkChartXY> xy;
   xy->SetTitle(chart.title);
+  use_figure_font(xy->GetTitleProperties());
+  use_figure_font(xy->GetLegend()->GetLabelProperties());
   xy->GetTitleProperties()->SetFontSize(static_cast<int>(1.15 * font_size_));
   xy->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
   xy->SetShowLegend(chart.legend || !chart.reference.empty() || !chart.more_lines.empty());

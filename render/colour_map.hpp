@@ -1,6 +1,7 @@
-// The colour map of the soil's speed: Turbo (Mikhailov 2019), a rainbow with even lightness
-// steps, without its near-black low end so that soil at rest stays apart from the near-black
-// wall.
+// The colour maps of the frames, all readable with the common colour-vision deficiencies and
+// in greyscale print: perceptually uniform sequential maps for magnitudes (viridis, cividis,
+// magma; van der Walt & Smith 2015, Nuñez et al. 2018) and Moreland's (2009) cool–warm
+// diverging map, blue through grey to red, for signed values with zero in the middle.
 #pragma once
 
 #include <vtkLookupTable.h>
@@ -8,7 +9,9 @@
 
 namespace sphwall::render {
 
-// 256 colours over [0, top] (m/s); speeds above `top` take the last colour.
-vtkSmartPointer<vtkLookupTable> speed_colour_map(double top);
+enum class ColourMap { Viridis, Cividis, Magma, CoolWarm };
+
+// 256 colours over [low, high]; values beyond take the end colours.
+vtkSmartPointer<vtkLookupTable> colour_lookup(ColourMap map, double low, double high);
 
 }  // namespace sphwall::render

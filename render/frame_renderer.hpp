@@ -1,34 +1,47 @@
-// Draws the particle frames of one run as figures: soil coloured by speed with velocity arrows,
-// ground grey, wall near-black, colour bar, time label, scale bar and arrow key, under one
-// fixed camera.
+// Draws the particle frames of one run as figures: the soil as a continuous field coloured by
+// one of its fields (field_image.hpp), the ground and fixed boundaries as grey strips, the
+// wall as a filled polygon at its pose, velocity arrows on a grid, the field's colour bar, the
+// time, a scale bar and the arrow key, under one fixed camera.
 #pragma once
 
-#include <vtkPolyDataMapper.h>
+#include <vtkActor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 
 #include <filesystem>
 #include <memory>
+#include <vector>
 
+#include "render/arrow_scale.hpp"
+#include "render/colour_range.hpp"
+#include "render/field_image.hpp"
+#include "render/frame_field.hpp"
 #include "render/image_size.hpp"
 #include "render/offscreen_canvas.hpp"
 #include "render/particle_frame.hpp"
 #include "render/scene_framing.hpp"
 #include "render/scene_overlay.hpp"
-#include "render/speed_scale.hpp"
 #include "render/velocity_arrows.hpp"
+#include "render/wall_solid.hpp"
 
 namespace sphwall::render {
 
 // What stays the same over every frame of a run.
 struct FrameStyle {
   ImageSize size;
-  SceneFraming framing;   // from the first frame (frame_scene)
-  SpeedScale speed;       // of the colour bar
-  double dx = 0.0;        // m, particle spacing: the point size
-  int time_decimals = 2;  // of the time label
+  SceneFraming framing;  // from the first frame (frame_scene)
+  FieldSpec field = kFields[0];
+  ColourRange colours;          // of the field, over the run
+  ArrowScale arrows;            // how the key's speed is chosen
+  double run_peak_speed = 0.0;  // m/s, the largest of the frames' robust peaks
+  double dx = 0.0;              // m, particle spacing: the size of the particles' splats
+  int time_decimals = 2;        // of the time label
 };
+
+// Text scales with the image height (legible at a journal's column width), with a floor that
+// stays legible in small images.
+int frame_font_size(ImageSize size);
 
 class FrameRenderer {
  public:
@@ -38,26 +51,29 @@ class FrameRenderer {
   // and arrows, with their legend in the band above the scene, right of the time label.
   void add_overlay(const std::vector<OverlayLine>& lines);
 
-  // Draws `frame` at simulated time `time` (s) and writes it to `png` atomically.
-  void render(const ParticleFrame& frame, double time, const std::filesystem::path& png);
+  // Draws `frame` at simulated time `time` (s), with `frame_lines` over it for this frame
+  // alone, and writes it to `png` atomically. Returns the key arrow's speed (m/s).
+  double render(const ParticleFrame& frame, double time, const std::filesystem::path& png,
+                const std::vector<OverlayLine>& frame_lines = {});
 
  private:
-  void add_particles(vtkPolyDataMapper* mapper, const double colour[3]);
   void add_colour_bar();
   void add_time_label();
   void add_scale_bar_and_arrows();
   void place_camera();
+  double overlay_lift() const { return 0.02 * style_.framing.scene_size; }
+  float overlay_width() const;
 
   FrameStyle style_;
   int font_size_;
-  double point_size_px_;
   OffscreenCanvas canvas_;
   vtkSmartPointer<vtkRenderer> renderer_;
-  vtkSmartPointer<vtkPolyDataMapper> soil_;
-  vtkSmartPointer<vtkPolyDataMapper> ground_;
-  vtkSmartPointer<vtkPolyDataMapper> wall_;
+  vtkSmartPointer<vtkLookupTable> colours_;
+  FieldImage field_;
+  WallSolid wall_;
   vtkSmartPointer<vtkTextActor> time_label_;
   std::unique_ptr<VelocityArrows> arrows_;  // laid out beside the scale bar
+  std::vector<vtkSmartPointer<vtkActor>> frame_lines_;
 };
 
 }  // namespace sphwall::render

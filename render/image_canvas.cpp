@@ -9,6 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "render/figure_font.hpp"
+
 namespace sphwall::render {
 
 namespace {
@@ -53,6 +55,7 @@ void ImageCanvas::write_text(const std::string& text, int font_size, int centre_
   vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
   if (!renderer) throw std::runtime_error("no text renderer (VTK's FreeType module)");
   vtkNew<vtkTextProperty> style;
+  use_figure_font(style);
   style->SetFontSize(font_size);
   style->SetColor(0.0, 0.0, 0.0);
   style->SetOpacity(1.0);

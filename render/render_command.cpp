@@ -1,11 +1,8 @@
 #include "render/render_command.hpp"
 
 #include <fmt/format.h>
-#include <vtkPolyData.h>
 
-#include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <vector>
@@ -14,8 +11,10 @@
 #include "render/animation.hpp"
 #include "render/critical_surfaces.hpp"
 #include "render/factor_plot.hpp"
-#include "render/frame_progress.hpp"
-#include "render/frame_renderer.hpp"
+#include "render/field_panels.hpp"
+#include "render/frame_plan.hpp"
+#include "render/frame_series.hpp"
+#include "render/frames_sidecar.hpp"
 #include "render/input_error.hpp"
 #include "render/key_frame_output.hpp"
 #include "render/key_frames.hpp"
@@ -23,62 +22,12 @@
 #include "render/particle_frame.hpp"
 #include "render/pvd_collection.hpp"
 #include "render/run_info.hpp"
-#include "render/scene_framing.hpp"
 #include "render/series_plots.hpp"
 #include "render/series_table.hpp"
-#include "render/speed_scale.hpp"
 
 namespace sphwall::render {
 
 namespace {
-
-// Without summary.json's dx: the spacing of soil particles filling their bounding box.
-double estimate_spacing(const ParticleFrame& frame) {
-  double b[6];
-  frame.soil->GetBounds(b);
-  const auto n = static_cast<double>(std::max<vtkIdType>(1, frame.soil->GetNumberOfPoints()));
-  const double area = (b[1] - b[0]) * (b[3] - b[2]);
-  return area > 0.0 ? std::sqrt(area / n) : 0.0;
-}
-
-// Everything fixed over the frames: read once from the whole run before any frame is drawn.
-FrameStyle plan_frames(const std::vector<FrameEntry>& frames, const RunInfo& info, ImageSize size) {
-  std::vector<double> peaks;
-  FrameStyle style;
-  style.size = size;
-  style.time_decimals = time_label_decimals(frames);
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const ParticleFrame frame = read_particle_frame(frames[k].file, info.wall_body_id);
-    peaks.push_back(robust_peak_speed(frame.soil));
-    if (k == 0) {
-      style.framing = frame_scene(frame.bounds, size, ImageMargins{});
-      style.dx = info.dx.value_or(estimate_spacing(frame));
-    }
-  }
-  style.speed = speed_scale(peaks);
-  return style;
-}
-
-// Returns the figures written, one per frame.
-std::vector<std::filesystem::path> render_frames(const std::vector<FrameEntry>& frames,
-                                                 const RunInfo& info, const FrameStyle& style,
-                                                 const std::filesystem::path& folder) {
-  std::filesystem::create_directories(folder);
-  FrameRenderer renderer(style);
-  FrameProgress progress(frames.size(), stderr);
-  std::vector<std::filesystem::path> pngs;
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const ParticleFrame frame = read_particle_frame(frames[k].file, info.wall_body_id);
-    pngs.push_back(folder / contract::frame_image(k));
-    renderer.render(frame, frames[k].time, pngs.back());
-    progress.frame_done(k + 1);
-  }
-  const double seconds = progress.elapsed_seconds();
-  fmt::print(stderr, "{} frame{} ({}x{}) in {:.1f} s, {:.2f} s a frame: {}\n", frames.size(),
-             frames.size() == 1 ? "" : "s", style.size.width, style.size.height, seconds,
-             seconds / static_cast<double>(frames.size()), folder.string());
-  return pngs;
-}
 
 // Every frame at a rate from the frames' mean interval (animation.hpp).
 void write_run_animation(const std::vector<FrameEntry>& frames,
@@ -92,26 +41,93 @@ void write_run_animation(const std::vector<FrameEntry>& frames,
              pngs.size() == 1 ? "" : "s", rate, static_cast<double>(pngs.size()) / rate,
              ogv.string());
 }
+
+// The options as parsed, or the message of the first one that is not understood.
+struct ParsedOptions {
+  ImageSize size;
+  std::optional<std::array<double, kKeyFrameCount>> key_times;
+  FieldSpec field;
+  ArrowScale arrows;
+  OverlayChoice overlays;
+};
+
+ParsedOptions parse_options(const RenderOptions& options) {
+  ParsedOptions parsed{};
+  const auto size = parse_image_size(options.size);
+  if (!size) {
+    throw InputError(
+        fmt::format("--size '{}': give width x height in pixels, e.g. 1600x900", options.size));
+  }
+  parsed.size = *size;
+  if (!options.key_frames.empty()) {
+    parsed.key_times = parse_key_frame_times(options.key_frames);
+    if (!parsed.key_times) {
+      throw InputError(
+          fmt::format("--key-frames '{}': give four times in seconds, e.g. 0,0.2,0.7,0.84",
+                      options.key_frames));
+    }
+  }
+  const auto field = find_field(options.field);
+  if (!field) {
+    throw InputError(fmt::format("--field '{}': give one of {}", options.field, field_names()));
+  }
+  parsed.field = *field;
+  const auto arrows = parse_arrow_scale(options.arrow_scale);
+  if (!arrows) {
+    throw InputError(
+        fmt::format("--arrow-scale '{}': give run, per-frame or a speed in m/s, e.g. 0.05",
+                    options.arrow_scale));
+  }
+  parsed.arrows = *arrows;
+  const auto overlays = parse_overlay(options.overlay);
+  if (!overlays) {
+    throw InputError(fmt::format(
+        "--overlay '{}': give none, limit_equilibrium, slip_surface or all", options.overlay));
+  }
+  parsed.overlays = *overlays;
+  return parsed;
+}
+
+// The frames, key frames, field panels, frames.json, movie and critical surfaces of a run.
+void render_run_frames(const std::filesystem::path& out, const std::vector<FrameEntry>& frames,
+                       const RunInfo& info, const LimitEquilibriumInfo& limit_equilibrium,
+                       const ParsedOptions& options) {
+  const std::filesystem::path folder = out / contract::kFramesFolder;
+  ImageMargins margins;
+  if (options.overlays.limit_equilibrium || options.overlays.slip_surface) {
+    margins.top = 0.22;  // the legend's band
+  }
+  const FramePlan plan = plan_frames(frames, info, options.size, margins);
+  const FrameStyle style = frame_style(plan, options.field, options.arrows);
+  FramesRecord record{options.field, style.colours, options.arrows, plan.run_peak_speed, {}, {}};
+  record.frames =
+      render_frame_series(frames, info, style, options.overlays, limit_equilibrium, folder);
+  std::vector<std::filesystem::path> pngs;
+  for (const auto& f : record.frames) pngs.push_back(folder / f.file);
+
+  const auto keys = choose_key_frames(frames, options.key_times);
+  write_key_frames(keys, pngs, style.time_decimals, folder);
+  for (const KeyFrame& key : keys) {
+    record.key_frames.push_back(
+        {contract::key_frame_image(key.letter), key.time, record.frames.at(key.index).arrow_key});
+  }
+  const auto panels = write_field_panels(keys, frames, info, plan, options.arrows, folder);
+  fmt::print(stderr, "{} field panels: {}\n", panels.size(), folder.string());
+  write_frames_sidecar(record, folder / contract::kFramesSidecar);
+  write_run_animation(frames, pngs, out / contract::kAnimation);
+
+  const ParticleFrame first = read_particle_frame(frames.front().file, info.wall_body_id);
+  if (write_critical_surfaces(limit_equilibrium, first, frames.front().time, style, folder)) {
+    fmt::print(stderr, "critical wedge and slip surfaces over the first frame: {}\n",
+               (folder / contract::kCriticalSurfacesImage).string());
+  }
+}
+
 }  // namespace
 
 int render_command(const RenderOptions& options) {
-  const auto size = parse_image_size(options.size);
-  if (!size) {
-    fmt::print(stderr, "error: --size '{}': give width x height in pixels, e.g. 1600x900\n",
-               options.size);
-    return contract::kBadInput;
-  }
-  std::optional<std::array<double, kKeyFrameCount>> key_times;
-  if (!options.key_frames.empty()) {
-    key_times = parse_key_frame_times(options.key_frames);
-    if (!key_times) {
-      fmt::print(stderr,
-                 "error: --key-frames '{}': give four times in seconds, e.g. 0,0.2,0.7,0.84\n",
-                 options.key_frames);
-      return contract::kBadInput;
-    }
-  }
   try {
+    const ParsedOptions parsed = parse_options(options);
     const std::filesystem::path& out = options.output;
     if (!std::filesystem::is_directory(out)) {
       throw InputError(out.string() + " is not a folder");
@@ -122,17 +138,7 @@ int render_command(const RenderOptions& options) {
     if (frames.empty()) {
       fmt::print(stderr, "{}: no frames listed\n", (out / contract::kParticles).string());
     } else {
-      const FrameStyle style = plan_frames(frames, info, *size);
-      const auto pngs = render_frames(frames, info, style, out / contract::kFramesFolder);
-      write_key_frames(choose_key_frames(frames, key_times), pngs, style.time_decimals,
-                       out / contract::kFramesFolder);
-      write_run_animation(frames, pngs, out / contract::kAnimation);
-      const ParticleFrame first = read_particle_frame(frames.front().file, info.wall_body_id);
-      if (write_critical_surfaces(limit_equilibrium, first, frames.front().time, style,
-                                  out / contract::kFramesFolder)) {
-        fmt::print(stderr, "critical wedge and slip surfaces over the first frame: {}\n",
-                   (out / contract::kFramesFolder / contract::kCriticalSurfacesImage).string());
-      }
+      render_run_frames(out, frames, info, limit_equilibrium, parsed);
     }
     if (const auto plot = write_factor_plot(limit_equilibrium, out / contract::kPlotsFolder)) {
       fmt::print(stderr, "factors of safety against g: {}\n", plot->string());

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "render/figure_font.hpp"
 #include "render/nice_numbers.hpp"
 
 namespace sphwall::render {
@@ -61,6 +62,7 @@ ScaleBar make_scale_bar(double scene_width_m, double pixels_per_metre, double le
   scale.label->SetDisplayPosition(static_cast<int>(right_px + 0.6 * font_size),
                                   static_cast<int>(baseline_px));
   vtkTextProperty* text = scale.label->GetTextProperty();
+  use_figure_font(text);
   text->SetFontSize(font_size);
   text->SetColor(kInk[0], kInk[1], kInk[2]);
   text->SetVerticalJustificationToCentered();

@@ -13,6 +13,8 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "render/figure_font.hpp"
+
 namespace sphwall::render {
 
 vtkSmartPointer<vtkActor> overlay_actor(const OverlayLine& line, double lift, float width_px) {
@@ -65,6 +67,7 @@ std::vector<vtkSmartPointer<vtkProp>> overlay_legend(const std::vector<OverlayLi
     label->SetDisplayPosition(static_cast<int>(left_px + stroke_px + 0.6 * font_size),
                               static_cast<int>(y));
     vtkTextProperty* text = label->GetTextProperty();
+    use_figure_font(text);
     text->SetFontSize(font_size);
     text->SetColor(0.0, 0.0, 0.0);
     text->BoldOff();

@@ -1,35 +1,21 @@
 #include "render/speed_scale.hpp"
 
-#include <vtkDataArray.h>
-#include <vtkPointData.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include "render/colour_range.hpp"
 #include "render/nice_numbers.hpp"
 #include "render/particle_frame.hpp"
 
 namespace sphwall::render {
 
 namespace {
-constexpr double kPercentile = 0.99;
 constexpr double kSmallestScale = 1e-3;       // m/s
 constexpr double kLeastArrowReference = 0.1;  // of the run's top speed
 constexpr double kTicks = 4.0;                // about as many label steps on the colour bar
 }  // namespace
 
-double robust_peak_speed(vtkPolyData* soil) {
-  vtkDataArray* speed = soil->GetPointData()->GetArray(kSpeedArray);
-  if (!speed || speed->GetNumberOfTuples() == 0) return 0.0;
-  std::vector<double> values(static_cast<std::size_t>(speed->GetNumberOfTuples()));
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    values[i] = speed->GetTuple1(static_cast<vtkIdType>(i));
-  }
-  const auto rank = static_cast<std::size_t>(kPercentile * static_cast<double>(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank),
-                   values.end());
-  return values[rank];
-}
+double robust_peak_speed(vtkPolyData* soil) { return robust_peak(soil, kSpeedArray); }
 
 SpeedScale speed_scale(const std::vector<double>& robust_peaks) {
   double peak = kSmallestScale;

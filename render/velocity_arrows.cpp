@@ -15,17 +15,19 @@
 #include <vtkTransformPolyDataFilter.h>
 
 #include <cmath>
-#include <map>
-#include <utility>
 
+#include "render/field_image.hpp"
+#include "render/figure_font.hpp"
 #include "render/particle_frame.hpp"
 
 namespace sphwall::render {
 
 namespace {
 constexpr double kLeftOutBelow = 0.05;  // of the reference speed
-constexpr double kArrowColour[3] = {0.05, 0.05, 0.05};
-constexpr double kArrowSlimming = 0.7;  // of the thick arrow's width: lighter on dense fields
+// White arrows edged in black: they read on the dark and the light ends of every map.
+constexpr double kArrowColour[3] = {1.0, 1.0, 1.0};
+constexpr double kArrowEdge[3] = {0.0, 0.0, 0.0};
+constexpr double kArrowSlimming = 0.8;  // of the thick arrow's width: lighter on dense fields
 
 // A glyph filter drawing filled unit arrows along +x with their tails at the input points,
 // scaled by |vector| clamped to [0, reference] so that `longest` is the reference's length.
@@ -59,6 +61,9 @@ vtkSmartPointer<vtkActor> make_arrow_actor(vtkGlyph3D* glyphs) {
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(kArrowColour[0], kArrowColour[1], kArrowColour[2]);
+  actor->GetProperty()->EdgeVisibilityOn();
+  actor->GetProperty()->SetEdgeColor(kArrowEdge[0], kArrowEdge[1], kArrowEdge[2]);
+  actor->GetProperty()->SetLineWidth(1.0f);
   actor->GetProperty()->LightingOff();
   return actor;
 }
@@ -77,36 +82,28 @@ vtkSmartPointer<vtkPolyData> key_point(const double tail[2], double speed) {
 }
 }  // namespace
 
-vtkSmartPointer<vtkPolyData> subsample_for_arrows(vtkPolyData* soil, double spacing,
-                                                  double min_speed) {
-  vtkDataArray* velocity = soil->GetPointData()->GetArray(kVelocityArray);
-  struct Pick {
-    vtkIdType id;
-    double distance_squared;
-  };
-  // Ordered by cell so that the output order does not depend on the input order's accidents.
-  std::map<std::pair<long, long>, Pick> picks;
-  double x[3], v[3];
-  for (vtkIdType i = 0; velocity && i < soil->GetNumberOfPoints(); ++i) {
-    velocity->GetTuple(i, v);
-    if (std::hypot(v[0], v[1], v[2]) <= min_speed) continue;
-    soil->GetPoint(i, x);
-    const long cx = std::lround(std::floor(x[0] / spacing));
-    const long cy = std::lround(std::floor(x[1] / spacing));
-    const double dx = x[0] - (static_cast<double>(cx) + 0.5) * spacing;
-    const double dy = x[1] - (static_cast<double>(cy) + 0.5) * spacing;
-    const double d2 = dx * dx + dy * dy;
-    auto [it, inserted] = picks.try_emplace({cx, cy}, Pick{i, d2});
-    if (!inserted && d2 < it->second.distance_squared) it->second = {i, d2};
-  }
-
+vtkSmartPointer<vtkPolyData> grid_arrows(const SplatRaster& soil, double spacing,
+                                         double min_speed) {
+  const PixelGrid& g = soil.grid();
+  const long i0 = std::lround(std::ceil(g.x0 / spacing));
+  const long i1 = std::lround(std::floor((g.x0 + (g.width - 1) * g.size) / spacing));
+  const long j0 = std::lround(std::ceil(g.y0 / spacing));
+  const long j1 = std::lround(std::floor((g.y0 + (g.height - 1) * g.size) / spacing));
   vtkNew<vtkPoints> points;
   vtkNew<vtkDoubleArray> vectors;
   vectors->SetName(kVelocityArray);
   vectors->SetNumberOfComponents(3);
-  for (const auto& [cell, pick] : picks) {
-    points->InsertNextPoint(soil->GetPoint(pick.id));
-    vectors->InsertNextTuple(velocity->GetTuple(pick.id));
+  for (long j = j0; j <= j1; ++j) {
+    for (long i = i0; i <= i1; ++i) {
+      const double x = static_cast<double>(i) * spacing, y = static_cast<double>(j) * spacing;
+      std::size_t pixel = 0;
+      if (!soil.pixel_at(x, y, pixel) || !soil.inside(pixel)) continue;
+      const double vx = soil.value(pixel, kVelocityXChannel);
+      const double vy = soil.value(pixel, kVelocityYChannel);
+      if (std::hypot(vx, vy) <= min_speed) continue;
+      points->InsertNextPoint(x, y, 0.0);
+      vectors->InsertNextTuple3(vx, vy, 0.0);
+    }
   }
   auto arrows = vtkSmartPointer<vtkPolyData>::New();
   arrows->SetPoints(points);
@@ -122,6 +119,7 @@ VelocityArrows::VelocityArrows(const ArrowLayout& layout)
       key_arrow_(make_arrow_actor(key_glyph_)),
       key_label_(vtkSmartPointer<vtkTextActor>::New()) {
   vtkTextProperty* text = key_label_->GetTextProperty();
+  use_figure_font(text);
   text->SetFontSize(layout.font_size);
   text->SetColor(0.0, 0.0, 0.0);
   text->SetVerticalJustificationToCentered();
@@ -129,10 +127,9 @@ VelocityArrows::VelocityArrows(const ArrowLayout& layout)
                                  static_cast<int>(layout.key_label_px[1]));
 }
 
-void VelocityArrows::update(vtkPolyData* soil, double reference_speed) {
+void VelocityArrows::update(const SplatRaster& soil, double reference_speed) {
   field_glyphs_->SetRange(0.0, reference_speed);
-  field_glyphs_->SetInputData(
-      subsample_for_arrows(soil, layout_.spacing, kLeftOutBelow * reference_speed));
+  field_glyphs_->SetInputData(grid_arrows(soil, layout_.spacing, kLeftOutBelow * reference_speed));
   key_glyph_->SetRange(0.0, reference_speed);
   key_glyph_->SetInputData(key_point(layout_.key_tail, reference_speed));
   key_label_->SetInput(fmt::format("{:g} m/s", reference_speed).c_str());

@@ -1,10 +1,7 @@
-// Velocity arrows over the soil: 2D arrow glyphs at a subsample of the particles, one per
-// cell of a square grid, so that the field reads at a glance whatever the particle count, and
-// a key arrow that gives their scale.
-//
-// Arrow lengths are scaled frame by frame (to the frame's reference speed, see
-// arrow_reference_speed) so that slow late motion still shows its pattern; the key states the
-// scale of each frame, the colours compare between frames.
+// Velocity arrows over the soil: slim 2D arrow glyphs at the nodes of a regular grid, each the
+// soil's velocity interpolated there from the particles (splat_raster.hpp), so that the field
+// reads at a glance whatever the particle count, and a key arrow that gives their scale (one
+// for the whole run by default, arrow_scale.hpp).
 #pragma once
 
 #include <vtkActor.h>
@@ -13,13 +10,14 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 
+#include "render/splat_raster.hpp"
+
 namespace sphwall::render {
 
-// In each grid cell of side `spacing` (m, cells anchored at the origin so they stay put from
-// frame to frame) the soil particle nearest the cell centre, if it moves faster than
-// `min_speed` (m/s). Keeps the "velocity" vectors.
-vtkSmartPointer<vtkPolyData> subsample_for_arrows(vtkPolyData* soil, double spacing,
-                                                  double min_speed);
+// The nodes of a square grid of side `spacing` (m, anchored at the origin so that they stay
+// put from frame to frame) that lie inside the soil of `soil`, with the velocity interpolated
+// there as their vectors, where it is faster than `min_speed` (m/s).
+vtkSmartPointer<vtkPolyData> grid_arrows(const SplatRaster& soil, double spacing, double min_speed);
 
 struct ArrowLayout {
   double spacing;          // m, grid cell side: one arrow per cell at most
@@ -39,7 +37,7 @@ class VelocityArrows {
 
   // Arrows of `soil` scaled to `reference_speed` (m/s): arrows under 5 % of it are left out,
   // so that soil at rest stays clean.
-  void update(vtkPolyData* soil, double reference_speed);
+  void update(const SplatRaster& soil, double reference_speed);
 
  private:
   ArrowLayout layout_;

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev
   libvtk9-dev
   libosmesa6-dev
+  fonts-dejavu-core
   libhdf5-dev
   libfmt-dev
   libgtest-dev libbenchmark-dev

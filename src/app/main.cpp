@@ -116,6 +116,15 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--key-frames", render.key_frames,
                          "four times (s) of the key frames, e.g. 0,0.2,0.7,0.84 (default: spread "
                          "evenly)");
+  render_cmd->add_option("--field", render.field,
+                         "colour the soil by speed, displacement, plastic_strain, pressure or "
+                         "stress_yy (default speed)");
+  render_cmd->add_option("--arrow-scale", render.arrow_scale,
+                         "arrow key: run (one for every frame, default), per-frame, or a speed "
+                         "in m/s");
+  render_cmd->add_option("--overlay", render.overlay,
+                         "draw over the frames: none (default), limit_equilibrium, slip_surface "
+                         "or all");
 
   std::filesystem::path report_folder;
   auto* report_cmd = app.add_subcommand(

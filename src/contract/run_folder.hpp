@@ -5,8 +5,8 @@
 // command's exit codes.
 //
 // Header only, without dependencies: every layer of src/ and render/ include it; the series
-// columns, summary.json keys and fos.json keys stand in their own headers, included here. A name here
-// is written into files that users, scripts and other runs read back, so changing one changes
+// columns, summary.json keys and fos.json keys stand in their own headers, included here. A name
+// here is written into files that users, scripts and other runs read back, so changing one changes
 // the output folder.
 #pragma once
 
@@ -47,6 +47,34 @@ inline constexpr char kCompareFolder[] = "compare";   // difference images of `s
 // drawn over the first frame, in frames/.
 inline constexpr char kLimitEquilibriumPlot[] = "limit_equilibrium.png";
 inline constexpr char kCriticalSurfacesImage[] = "critical_surfaces.png";
+// What the frames were drawn with (frames/frames.json): the field and its colour range, the
+// arrow key of every frame and of the key frames, the run's robust peak speed.
+inline constexpr char kFramesSidecar[] = "frames.json";
+namespace frames_json {
+inline constexpr char kField[] = "field";                      // "speed", "plastic_strain", ...
+inline constexpr char kUnit[] = "unit";                        // of the colour bar
+inline constexpr char kColourRange[] = "colour_range";         // [low, high] in that unit
+inline constexpr char kArrowScaleMode[] = "arrow_scale";       // "run", "per-frame" or "value"
+inline constexpr char kRunPeakSpeed[] = "run_peak_speed_m_s";  // largest frame robust peak
+inline constexpr char kFrames[] = "frames";                    // one object a frame
+inline constexpr char kKeyFrames[] = "key_frames";             // one object a key frame, a to d
+inline constexpr char kFile[] = "file";                        // the PNG, in frames/
+inline constexpr char kTime[] = "time_s";
+inline constexpr char kArrowKey[] = "arrow_key_m_s";  // the speed of the key arrow
+}  // namespace frames_json
+
+// "key_panel_plastic_strain.png": the 2 × 2 key panel of one field, in frames/ (key_panel.png
+// is that of the field the frames were drawn with).
+inline std::string field_key_panel(std::string_view field) {
+  return "key_panel_" + std::string(field) + ".png";
+}
+
+// The field data of every VTU frame that holds wall `wall`'s outline at the frame's time: its
+// polygon's vertices in the world, counter-clockwise, one (x, y, 0) tuple each (m). The first
+// wall's is "wall_outline", wall k > 0's "wall{k+1}_outline".
+inline std::string wall_outline_field(std::size_t wall = 0) {
+  return wall == 0 ? "wall_outline" : "wall" + std::to_string(wall + 1) + "_outline";
+}
 
 // "000012" for 12: the frame numbers in file names.
 inline std::string zero_padded(std::size_t number, std::size_t width = 6) {
@@ -98,7 +126,6 @@ inline std::string fos_trial_folder(double factor) {
   std::snprintf(name, sizeof name, "F_%.4f", factor);
   return name;
 }
-
 
 // The simulated wall slid when its largest horizontal displacement exceeds 1 mm, and tilted
 // when its largest tilt exceeds 0.1° (summary design_checks.simulated, the report's outcome).

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "contract/run_folder.hpp"
+#include "model/bodies/rigid_wall.hpp"
 
 namespace sphwall {
 
@@ -25,6 +26,18 @@ TimeSeries make_series(const TimeLoop& loop) {
   return TimeSeries(std::move(columns));
 }
 
+// Every wall's polygon now, so that a frame shows the wall where it stands without its
+// particles (contract::wall_outline_field).
+std::vector<FieldPolygon> wall_outlines(const TimeLoop& loop) {
+  std::vector<FieldPolygon> outlines;
+  for (const auto& e : loop.effects()) {
+    if (const auto* wall = dynamic_cast<const RigidWall*>(e.effect.get())) {
+      outlines.push_back({contract::wall_outline_field(wall->index()), wall->outline()});
+    }
+  }
+  return outlines;
+}
+
 }  // namespace
 
 RunOutput::RunOutput(const std::filesystem::path& dir, const Scene& scene, const TimeLoop& loop)
@@ -43,7 +56,7 @@ void RunOutput::frame(const ParticleSet& p, const TimeLoop& loop) {
                   loop.last_scan().kinetic_energy, max_displacement(p));
   if (!scene_.write_vtu) return;
   const std::string name = contract::vtu_frame(frames_++);
-  write_vtu(dir_ / name, p, t);
+  write_vtu(dir_ / name, p, t, wall_outlines(loop));
   pvd_.add(t, name);
 }
 

@@ -19,7 +19,8 @@
 
 namespace sphwall {
 
-void write_vtu(const std::filesystem::path& path, const ParticleSet& p, double time) {
+void write_vtu(const std::filesystem::path& path, const ParticleSet& p, double time,
+               const std::vector<FieldPolygon>& polygons) {
   const auto n = static_cast<vtkIdType>(p.size());
   // Point k is particle id k, wherever the solver stores it now.
   const std::vector<std::size_t> slot = p.slots_by_id();
@@ -58,6 +59,13 @@ void write_vtu(const std::filesystem::path& path, const ParticleSet& p, double t
   time_array->SetName("TimeValue");
   time_array->InsertNextValue(time);
   grid->GetFieldData()->AddArray(time_array);
+  for (const auto& polygon : polygons) {
+    vtkNew<vtkDoubleArray> vertices;
+    vertices->SetName(polygon.name.c_str());
+    vertices->SetNumberOfComponents(3);
+    for (const Vec2& v : polygon.vertices) vertices->InsertNextTuple3(v.x(), v.y(), 0.0);
+    grid->GetFieldData()->AddArray(vertices);
+  }
 
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     vtkNew<vtkXMLUnstructuredGridWriter> writer;

@@ -11,7 +11,15 @@
 
 namespace sphwall {
 
-void write_vtu(const std::filesystem::path& path, const ParticleSet& particles, double time);
+// A polygon written as field data of a frame: its name and its vertices (m), e.g. a wall's
+// outline at the frame's time (contract::wall_outline_field).
+struct FieldPolygon {
+  std::string name;
+  std::vector<Vec2> vertices;
+};
+
+void write_vtu(const std::filesystem::path& path, const ParticleSet& particles, double time,
+               const std::vector<FieldPolygon>& polygons = {});
 
 class PvdCollection {
  public:

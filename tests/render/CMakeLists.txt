@@ -8,23 +8,28 @@
 #   sphwall run cases/verification/wall_earth_pressure.toml -o OUT --set sph.dx=0.1
 #     --set time.end=0.6 --set time.output_interval=0.6 --set time.series_interval=0.01
 # (series.h5 left out: the renderer does not read it).
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage ImagingCore)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage IOXML ImagingCore)
 
 add_executable(render_tests
   test_render_baseline.cpp
   test_render_compare.cpp
   test_render_end_to_end.cpp
+  test_render_frames.cpp
   test_render_headless.cpp
   test_render_helpers.cpp
   test_render_key_frames.cpp
   test_render_limit_equilibrium.cpp
   test_render_plots.cpp
+  # Frames drawn in the test process itself: the GL entry points OSMesa lacks, exported from the
+  # executable as sphwall does (render/CMakeLists.txt).
+  ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp
 )
+set_target_properties(render_tests PROPERTIES ENABLE_EXPORTS ON)
 # The shared helpers: this folder's and the command tests' (run_command.hpp).
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_options(render_tests PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
 target_link_libraries(render_tests PRIVATE
-  sphwall_render VTK::IOImage VTK::ImagingCore nlohmann_json::nlohmann_json GTest::gtest
+  sphwall_render VTK::IOImage VTK::IOXML VTK::ImagingCore nlohmann_json::nlohmann_json GTest::gtest
   GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE ${SPHWALL_TEST_DEFINITIONS}
   SPHWALL_RENDER_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"

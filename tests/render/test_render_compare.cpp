@@ -2,6 +2,7 @@
 // a baseline of other images (exit 4) and leaves difference images either way; a missing
 // folder or image is bad input (exit 2) and named.
 #include <gtest/gtest.h>
+#include <vtkPNGWriter.h>
 
 #include "contract/run_folder.hpp"
 #include "render_test_support.hpp"
@@ -51,6 +52,32 @@ TEST(RenderCompare, FailsAgainstADifferentBaseline) {
   const auto loose = testing::run_sphwall("compare " + run.string() + " " + baseline.string() +
                                           " --threshold 1e9");
   EXPECT_EQ(loose.exit_code, contract::kOk) << loose.output;
+}
+
+// The same frame with one region changed, a 40 × 40 px square painted red over the scene as a
+// wrong field value or a missing wall would change it, is beyond the threshold.
+TEST(RenderCompare, FailsOnAFrameWithAChangedRegion) {
+  const fs::path run = rendered_fixture("render_compare_region");
+  const fs::path baseline = testing::scratch_dir("render_compare_region_baseline");
+  fs::create_directories(baseline);
+  const std::string key_d = contract::key_frame_image('d');
+  const auto image = testing::read_png(run / contract::kFramesFolder / key_d);
+  ASSERT_TRUE(image);
+  const int components = image->GetNumberOfScalarComponents();
+  for (int j = 70; j < 110; ++j) {
+    for (int i = 120; i < 160; ++i) {
+      auto* p = static_cast<unsigned char*>(image->GetScalarPointer(i, j, 0));
+      p[0] = 220, p[1] = 30, p[2] = 30;
+      if (components == 4) p[3] = 255;
+    }
+  }
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName((baseline / key_d).c_str());
+  writer->Write();
+  const auto result = testing::run_sphwall("compare " + run.string() + " " + baseline.string());
+  EXPECT_EQ(result.exit_code, contract::kImagesDiffer) << result.output;
+  EXPECT_NE(result.output.find("key_d.png  error"), std::string::npos) << result.output;
 }
 
 TEST(RenderCompare, ImagesOfAnotherSizeDiffer) {

@@ -33,8 +33,8 @@ TEST(RenderEndToEnd, TinyRunKeyFrameMatchesTheBaseline) {
       << "no baseline in " << baseline << "; make it with " << testing::kRegenerateVariable << "=1";
   const auto compared = testing::run_sphwall("compare " + run.string() + " " + baseline.string());
   EXPECT_EQ(compared.exit_code, contract::kOk)
-      << compared.output << "difference image: "
-      << run / contract::kCompareFolder / ("diff_" + key_d);
+      << compared.output
+      << "difference image: " << run / contract::kCompareFolder / ("diff_" + key_d);
 }
 
 // `sphwall run --report` renders the figures as soon as the run ends.

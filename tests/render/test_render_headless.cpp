@@ -22,6 +22,7 @@ TEST(RenderHeadless, WritesNonBlankFramesWithoutDisplay) {
   std::size_t frames = 0;
   for (const auto& entry : fs::directory_iterator(run / contract::kFramesFolder)) {
     const fs::path png = entry.path();
+    if (png.filename() == contract::kFramesSidecar) continue;
     ASSERT_EQ(png.extension(), ".png") << "left behind: " << png;
     if (!png.filename().string().starts_with("frame_")) continue;  // key frames and their panel
     const auto image = testing::read_png(png);

@@ -167,6 +167,10 @@ TEST(RenderLimitEquilibrium, RenderDrawsTheCriticalSurfacesOverTheFirstFrame) {
 
 TEST(RenderLimitEquilibrium, RunWithoutTheChecksGetsNeitherFigure) {
   const fs::path run = testing::copy_of_fixture("wall_run", "render_no_limit_equilibrium");
+  // The fixture's summary without its design checks, as a scene the checks do not apply to.
+  nlohmann::json summary = nlohmann::json::parse(std::ifstream(run / contract::kSummary));
+  ASSERT_EQ(summary.erase(contract::summary::kDesignChecks), 1u);
+  std::ofstream(run / contract::kSummary) << summary.dump(2);
   const auto result = testing::run_sphwall("render " + run.string() + " --size 320x180");
   ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
   EXPECT_FALSE(fs::exists(run / contract::kFramesFolder / contract::kCriticalSurfacesImage));

@@ -13,14 +13,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "config/parameters.hpp"
 #include "contract/run_folder.hpp"
+#include "core/time_series.hpp"
+#include "model/scene_loader.hpp"
 #include "model/scene_parameters.hpp"
 #include "run/particle_fields.hpp"
-#include "core/time_series.hpp"
 #include "run/vtu_writer.hpp"
 #include "run_command.hpp"
-#include "config/parameters.hpp"
-#include "model/scene_loader.hpp"
 
 namespace sphwall {
 namespace {
@@ -80,6 +80,26 @@ TEST(VtuOutput, ReadsBackWithVtkReader) {
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1u);
+}
+
+// A wall's outline rides along as field data, one (x, y, 0) tuple a vertex, as written.
+TEST(VtuOutput, WallOutlineIsFieldData) {
+  const fs::path dir = testing::scratch_dir("vtu_outline");
+  fs::create_directories(dir);
+  const std::vector<Vec2> square{{0.0, 0.0}, {0.4, 0.0}, {0.4, 0.3}, {0.0, 0.3}};
+  write_vtu(dir / "frame.vtu", sample_particles(), 0.5, {{contract::wall_outline_field(), square}});
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName((dir / "frame.vtu").c_str());
+  reader->Update();
+  vtkDataArray* outline =
+      reader->GetOutput()->GetFieldData()->GetArray(contract::wall_outline_field().c_str());
+  ASSERT_NE(outline, nullptr);
+  ASSERT_EQ(outline->GetNumberOfTuples(), 4);
+  ASSERT_EQ(outline->GetNumberOfComponents(), 3);
+  for (vtkIdType k = 0; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(outline->GetComponent(k, 0), square[k].x());
+    EXPECT_DOUBLE_EQ(outline->GetComponent(k, 1), square[k].y());
+  }
 }
 
 TEST(TimeSeriesOutput, Hdf5AndCsvHoldTheRows) {
