@@ -1,6 +1,7 @@
-// How long the renderer takes for one frame of a run of 20,000 particles at the default
-// 1600×900: a synthetic VTU frame (a soil block of 18,000 particles sliding towards a wall,
-// ground, back boundary and wall) written once to a temporary folder, then
+// How long the renderer takes for one frame of a run of 40,000 particles at the default
+// 1600×900 with velocity arrows: a synthetic VTU frame (a soil block of 37,500 particles
+// sliding towards a wall, ground, back boundary and wall, with the wall's outline as the run
+// writes it) written once to a temporary folder, then
 // - BM_ReadAndRenderFrame: read the VTU, draw it, write the PNG: what `sphwall render` does for
 //   each frame;
 // - BM_RenderFrame: draw and write an already read frame.
@@ -9,6 +10,7 @@
 #include <unistd.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -20,7 +22,10 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "contract/run_folder.hpp"
 #include "render/frame_plan.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/particle_frame.hpp"
@@ -42,6 +47,7 @@ struct FrameBuilder {
   vtkNew<vtkDoubleArray> velocity;
   vtkNew<vtkIntArray> kind;
   vtkNew<vtkIntArray> body_id;
+  std::vector<std::pair<double, double>> outline;  // the wall's polygon (m)
 
   FrameBuilder() {
     points->SetDataTypeToDouble();
@@ -79,6 +85,11 @@ struct FrameBuilder {
     grid->GetPointData()->AddArray(velocity);
     grid->GetPointData()->AddArray(kind);
     grid->GetPointData()->AddArray(body_id);
+    vtkNew<vtkDoubleArray> wall;
+    wall->SetName(sphwall::contract::wall_outline_field().c_str());
+    wall->SetNumberOfComponents(3);
+    for (const auto& [x, y] : outline) wall->InsertNextTuple3(x, y, 0.0);
+    grid->GetFieldData()->AddArray(wall);
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetFileName(vtu.c_str());
     writer->SetInputData(grid);
@@ -89,13 +100,14 @@ struct FrameBuilder {
   }
 };
 
-// 18,000 soil, 1,200 ground, 400 back boundary and 400 wall particles: 20,000.
+// 37,500 soil, 1,460 ground, 640 back boundary and 400 wall particles: 40,000.
 fs::path write_synthetic_frame(const fs::path& folder) {
   FrameBuilder b;
-  b.add_block(0.0, 0.0, 200, 90, 0, 0);            // soil, 10 m × 4.5 m
-  b.add_block(-0.2, 0.0, 4, 100, 1, 1);            // back boundary
-  b.add_block(-0.2, -0.2, 300, 4, 1, 2);           // ground
-  b.add_block(10.0, 0.0, 20, 20, 1, kWallBodyId);  // wall, 1 m × 1 m
+  b.add_block(0.0, 0.0, 250, 150, 0, 0);           // soil, 12.5 m × 7.5 m
+  b.add_block(-0.2, 0.0, 4, 160, 1, 1);            // back boundary
+  b.add_block(-0.2, -0.2, 365, 4, 1, 2);           // ground
+  b.add_block(12.5, 0.0, 20, 20, 1, kWallBodyId);  // wall, 1 m × 1 m
+  b.outline = {{12.5, 0.0}, {13.5, 0.0}, {13.5, 1.0}, {12.5, 1.0}};
   const fs::path vtu = folder / "particles_000000.vtu";
   b.write(vtu);
   return vtu;
@@ -149,7 +161,7 @@ void BM_RenderFrame(benchmark::State& state) {
     // As if new: the mappers upload the particles again, as they do for every frame of a run.
     frame.soil->Modified();
     frame.ground->Modified();
-    frame.wall->Modified();
+    frame.wall->Modified();  // (drawn as its outline)
     renderer.render(frame, 1.0, png);
   }
   report_seconds_per_frame(state);

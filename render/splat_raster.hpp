@@ -4,7 +4,7 @@
 // sums to a coverage of 1 (0.97–1.06 over its cell). A pixel belongs to the body where the
 // coverage reaches ½: half a support beyond the last particles of a free surface, at the edge
 // of their volume (within 0.013 dx along the surface, so it reads as a line, not a row of
-// bumps); in every gap of a body at rest; and on a disc of radius 0.49 dx around a particle on
+// bumps); in every gap of a body at rest; and on a disc of radius 0.37 dx around a particle on
 // its own, so that particles more than 1.4 dx apart show as separate. Values are the weighted
 // (Shepard) mean of the particles covering the pixel.
 #pragma once

@@ -24,9 +24,9 @@ namespace sphwall::render {
 
 namespace {
 constexpr double kLeftOutBelow = 0.05;  // of the reference speed
-// White arrows edged in black: they read on the dark and the light ends of every map.
-constexpr double kArrowColour[3] = {1.0, 1.0, 1.0};
-constexpr double kArrowEdge[3] = {0.0, 0.0, 0.0};
+// Near-black arrows edged in white: they read on the light and the dark ends of every map.
+constexpr double kArrowColour[3] = {0.05, 0.05, 0.05};
+constexpr double kArrowEdge[3] = {1.0, 1.0, 1.0};
 constexpr double kArrowSlimming = 0.8;  // of the thick arrow's width: lighter on dense fields
 
 // A glyph filter drawing filled unit arrows along +x with their tails at the input points,

@@ -123,6 +123,13 @@ fs::path write_case_report(const fs::path& run_folder, const std::optional<Paren
     }
     page["key_panel"] = panel;
   }
+  // The key frames in the accumulated plastic strain: where the shear bands form.
+  const std::string strain_panel =
+      (fs::path(contract::kFramesFolder) / contract::field_key_panel("plastic_strain"))
+          .generic_string();
+  if (fs::exists(run_folder / strain_panel)) {
+    page["plastic_strain_panel"] = mstch::map{{"src", strain_panel}};
+  }
 
   const fs::path html = run_folder / contract::kReport;
   write_text_atomically(run_folder / contract::kStylesheet, template_text(contract::kStylesheet));

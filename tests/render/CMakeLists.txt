@@ -20,6 +20,7 @@ add_executable(render_tests
   test_render_key_frames.cpp
   test_render_limit_equilibrium.cpp
   test_render_plots.cpp
+  test_render_splats.cpp
   # Frames drawn in the test process itself: the GL entry points OSMesa lacks, exported from the
   # executable as sphwall does (render/CMakeLists.txt).
   ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp

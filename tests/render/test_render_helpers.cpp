@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "contract/run_folder.hpp"
+#include "render/arrow_scale.hpp"
+#include "render/colour_range.hpp"
+#include "render/frame_field.hpp"
+#include "render/frame_overlays.hpp"
 #include "render/image_size.hpp"
 #include "render/nice_numbers.hpp"
 #include "render/pvd_collection.hpp"
@@ -50,6 +54,53 @@ TEST(RenderHelpers, SpeedScaleEndsOnARoundTick) {
   // Arrows: a frame's own peak, but not below a tenth of the run's top.
   EXPECT_DOUBLE_EQ(arrow_reference_speed(0.064, {0.5, 0.1}), 0.1);
   EXPECT_DOUBLE_EQ(arrow_reference_speed(0.001, {0.5, 0.1}), 0.05);
+}
+
+TEST(RenderHelpers, ArrowScaleIsOnePerRunByDefault) {
+  ASSERT_TRUE(parse_arrow_scale("run"));
+  EXPECT_EQ(parse_arrow_scale("run")->mode, ArrowScale::Mode::Run);
+  EXPECT_EQ(parse_arrow_scale("per-frame")->mode, ArrowScale::Mode::PerFrame);
+  EXPECT_DOUBLE_EQ(parse_arrow_scale("0.05")->value, 0.05);
+  for (const char* bad : {"", "0", "-1", "fast", "0.05m/s", "inf"}) {
+    EXPECT_FALSE(parse_arrow_scale(bad)) << bad;
+  }
+  // One key for every frame: the run's peak rounded up, whatever the frame's own peak.
+  const ArrowScale run{};
+  EXPECT_DOUBLE_EQ(arrow_key_speed(run, 0.001, 0.34), 0.5);
+  EXPECT_DOUBLE_EQ(arrow_key_speed(run, 0.30, 0.34), 0.5);
+  EXPECT_DOUBLE_EQ(arrow_key_speed(run, 0.0, 0.0), 1e-3);  // a run at rest still has a key
+  const ArrowScale per_frame{ArrowScale::Mode::PerFrame, 0.0};
+  EXPECT_DOUBLE_EQ(arrow_key_speed(per_frame, 0.064, 0.34), 0.1);
+  EXPECT_DOUBLE_EQ(arrow_key_speed({ArrowScale::Mode::Value, 0.07}, 0.3, 0.34), 0.07);
+}
+
+TEST(RenderHelpers, ColourRangesStartAtZeroOrCentreOnIt) {
+  const ColourRange magnitude = colour_range({0.0, 0.35, 0.2}, false);
+  EXPECT_DOUBLE_EQ(magnitude.low, 0.0);
+  EXPECT_DOUBLE_EQ(magnitude.high, 0.4);
+  EXPECT_DOUBLE_EQ(magnitude.tick, 0.1);
+  // Signed: ±35 kPa over about four ticks, two a side.
+  const ColourRange signed_range = colour_range({35.0}, true);
+  EXPECT_DOUBLE_EQ(signed_range.tick, 20.0);
+  EXPECT_DOUBLE_EQ(signed_range.high, 40.0);
+  EXPECT_DOUBLE_EQ(signed_range.low, -40.0);
+  EXPECT_GT(colour_range({0.0}, false).high, 0.0);
+}
+
+TEST(RenderHelpers, FieldsAndOverlaysByName) {
+  ASSERT_TRUE(find_field("plastic_strain"));
+  EXPECT_EQ(find_field("plastic_strain")->kind, FieldKind::PlasticStrain);
+  EXPECT_TRUE(find_field("stress_yy")->is_signed);
+  EXPECT_FALSE(find_field("speed")->is_signed);
+  EXPECT_DOUBLE_EQ(find_field("displacement")->per_si, 1e3);  // shown in mm
+  EXPECT_FALSE(find_field("temperature"));
+  EXPECT_FALSE(parse_overlay("none")->slip_surface);
+  EXPECT_TRUE(parse_overlay("all")->limit_equilibrium);
+  const auto both = parse_overlay("slip_surface,limit_equilibrium");
+  ASSERT_TRUE(both);
+  EXPECT_TRUE(both->slip_surface && both->limit_equilibrium);
+  EXPECT_FALSE(parse_overlay("wedge"));
+  EXPECT_FALSE(parse_overlay("slip_surface,"));
 }
 
 TEST(RenderHelpers, TimeLabelsTellFramesApart) {

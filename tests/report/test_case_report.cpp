@@ -88,6 +88,8 @@ TEST_F(CaseReport, ShowsEverySectionAReviewerNeeds) {
     EXPECT_NE(html_.find(std::string("<section id=\"") + id + "\""), std::string::npos) << id;
   }
   EXPECT_NE(html_.find("src=\"frames/key_panel.png\""), std::string::npos);
+  // The speed panel and, below it, the plastic strain's, where the shear bands form.
+  EXPECT_NE(html_.find("src=\"frames/key_panel_plastic_strain.png\""), std::string::npos);
   EXPECT_NE(html_.find("src=\"plots/wall_displacement.png\""), std::string::npos);
   EXPECT_NE(html_.find("href=\"particles.pvd\""), std::string::npos);
   EXPECT_NE(html_.find("href=\"animation.ogv\""), std::string::npos);
