@@ -25,7 +25,7 @@ std::vector<OverlayLine> critical_surface_lines(const LimitEquilibriumInfo& info
                                                 double cross_size);
 
 // Draws `first` (at `time`, s) with the lines of `info` into `frames_folder`/
-// critical_surfaces.png, in the frames' size, colours and point size but framed with room for
+// critical_surfaces.png, in the frames' size, field and colours but framed with room for
 // the legend above the scene; returns false (and writes nothing) when `info` has no line.
 bool write_critical_surfaces(const LimitEquilibriumInfo& info, const ParticleFrame& first,
                              double time, const FrameStyle& frames,

@@ -1,4 +1,4 @@
-// What the renderer takes from OUT/summary.json: the particle spacing (for the point size) and
+// What the renderer takes from OUT/summary.json: the particle spacing (for the splats) and
 // which body is the wall (drawn apart from the ground).
 #pragma once
 

@@ -125,6 +125,22 @@ TEST(RenderFrames, EveryKeyFrameHasTheRunsArrowKey) {
             frames.back()[key::kArrowKey].get<double>());
 }
 
+// `sphwall render OUT --field plastic_strain` draws the frames in the plastic strain, its
+// range from 0 to round ticks over the fixture's, which passes 0.1 in the shear band of its
+// last frame.
+TEST(RenderFrames, DrawsTheFramesInANamedField) {
+  namespace key = contract::frames_json;
+  const fs::path run = testing::copy_of_fixture("wall_run", "render_plastic_strain");
+  const auto result =
+      testing::run_sphwall("render " + run.string() + " --size 320x180 --field plastic_strain");
+  ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
+  const auto sidecar = read_sidecar(run);
+  EXPECT_EQ(sidecar[key::kField], "plastic_strain");
+  EXPECT_EQ(sidecar[key::kColourRange][0].get<double>(), 0.0);
+  EXPECT_GT(sidecar[key::kColourRange][1].get<double>(), 0.1);
+  EXPECT_TRUE(fs::exists(run / contract::kFramesFolder / contract::field_key_panel("pressure")));
+}
+
 TEST(RenderFrames, RefusesUnknownFieldsAndScales) {
   const fs::path run = testing::copy_of_fixture("wall_run", "render_bad_field");
   for (const std::string option : {"--field temperature", "--arrow-scale -1", "--overlay wedge"}) {
