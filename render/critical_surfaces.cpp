@@ -14,7 +14,9 @@ namespace {
 
 constexpr std::array<double, 3> kWedgeColour{1.0, 0.78, 0.0};   // yellow: on soil and on white
 constexpr std::array<double, 3> kCircleColour{0.85, 0.1, 0.1};  // red
-constexpr std::array<double, 3> kPlaneColour{0.0, 0.0, 0.0};    // black: it runs inside the soil
+// Sky blue (Okabe & Ito): it runs inside the soil, where black would vanish on the dark end of
+// the maps.
+constexpr std::array<double, 3> kPlaneColour{0.34, 0.71, 0.91};
 
 // " at 3 g", or nothing when the summary has no design g.
 std::string at_design(const LimitEquilibriumInfo& info) {
