@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev
   libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
   ffmpeg
+  fonts-dejavu-core
   libhdf5-dev
   libfmt-dev
   libgtest-dev libbenchmark-dev

@@ -118,6 +118,15 @@ int main(int argc, char** argv) {
                          "evenly)");
   render_cmd->add_option("--movie", render.movie,
                          "webm (VP9, plays in browsers; the default) or ogv (Ogg Theora)");
+  render_cmd->add_option("--field", render.field,
+                         "colour the soil by speed, displacement, plastic_strain, pressure or "
+                         "stress_yy (default speed)");
+  render_cmd->add_option("--arrow-scale", render.arrow_scale,
+                         "arrow key: run (one for every frame, default), per-frame, or a speed "
+                         "in m/s");
+  render_cmd->add_option("--overlay", render.overlay,
+                         "draw over the frames: none (default), limit_equilibrium, slip_surface "
+                         "or all");
 
   std::filesystem::path report_folder;
   auto* report_cmd = app.add_subcommand(
