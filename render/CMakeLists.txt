@@ -1,7 +1,7 @@
 # The offscreen renderer: figures (frames, key frames and their panel, the movie, plots) of a
 # run drawn from its output folder alone (particles.pvd and its VTU frames, series.csv,
-# summary.json), through VTK into an OSMesa context, so that no display is needed; and the
-# comparison of a run's key frames with baseline images.
+# summary.json), through VTK into an OSMesa context, so that no display is needed (the movie
+# through FFmpeg's libraries); and the comparison of a run's key frames with baseline images.
 #
 # The top-level find_package(VTK) already defined every VTK target, but not the packages its
 # rendering modules link to (X11, GLEW, OpenGL, FreeType, ...). Found here, they must be global
@@ -15,17 +15,29 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${SPHWALL_RENDER_VTK_MODULES})
 list(TRANSFORM SPHWALL_RENDER_VTK_MODULES PREPEND "VTK::")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# The browser movie (webm_writer.cpp): FFmpeg's libraries, VP9 through libavcodec's libvpx.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
 add_library(sphwall_render STATIC
   animation.cpp
+  arrow_scale.cpp
   chart_plotter.cpp
-  study_plot.cpp
+  colour_bar.cpp
   colour_map.cpp
+  colour_range.cpp
   compare_command.cpp
   critical_surfaces.cpp
   factor_plot.cpp
+  field_image.cpp
+  field_panels.cpp
+  figure_font.cpp
+  frame_field.cpp
+  frame_overlays.cpp
+  frame_plan.cpp
   frame_progress.cpp
   frame_renderer.cpp
+  frame_series.cpp
+  frames_sidecar.cpp
   image_canvas.cpp
   image_comparison.cpp
   image_size.cpp
@@ -42,6 +54,7 @@ add_library(sphwall_render STATIC
   png_file.cpp
   pvd_collection.cpp
   render_command.cpp
+  run_frame_drawing.cpp
   run_info.cpp
   scale_bar.cpp
   scene_framing.cpp
@@ -49,8 +62,18 @@ add_library(sphwall_render STATIC
   series_plots.cpp
   series_table.cpp
   speed_scale.cpp
+  theora_writer.cpp
   velocity_arrows.cpp
+  webm_writer.cpp
+  splat_raster.cpp
+  study_plot.cpp
+  wall_solid.cpp
 )
+# The figures' typeface (render/figure_font.hpp): DejaVu Sans of Debian's fonts-dejavu-core.
+find_file(SPHWALL_FIGURE_FONT DejaVuSans.ttf
+  PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/dejavu /usr/local/share/fonts
+  DOC "DejaVu Sans, the typeface of the figures (Debian: fonts-dejavu-core)" REQUIRED)
+target_compile_definitions(sphwall_render PRIVATE SPHWALL_FIGURE_FONT="${SPHWALL_FIGURE_FONT}")
 # Headers are included as "render/...", and the output folder's contract as
 # "contract/run_folder.hpp" (sphwall_contract: a view of src/contract/ alone).
 target_include_directories(sphwall_render PUBLIC ${PROJECT_SOURCE_DIR})
@@ -59,7 +82,7 @@ target_compile_options(sphwall_render PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL
 # OSMesa comes before VTK so that the core gl* symbols resolve to OSMesa's.
 target_link_libraries(sphwall_render
   PUBLIC PkgConfig::OSMESA ${SPHWALL_RENDER_VTK_MODULES} ${CMAKE_DL_LIBS}
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::FFMPEG fmt::fmt nlohmann_json::nlohmann_json)
 # Registers VTK's OpenGL, FreeType, context and interaction implementations with its object
 # factories (vtkContextView makes an interactor: unused, but created).
 vtk_module_autoinit(TARGETS sphwall_render MODULES ${SPHWALL_RENDER_VTK_MODULES})

@@ -9,6 +9,9 @@ packages=(
   libeigen3-dev
   libvtk9-dev
   libosmesa6-dev
+  libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
+  ffmpeg
+  fonts-dejavu-core
   libhdf5-dev
   libfmt-dev
   libgtest-dev libbenchmark-dev
