@@ -120,6 +120,9 @@ inline constexpr char kErrorVsCostPlot[] = "error_vs_cost.png";  // in the study
 inline constexpr char kFosManifest[] = "fos.json";
 inline constexpr char kFosTrialsFolder[] = "trials";
 inline constexpr char kFosCurvePlot[] = "fos_curve.png";  // in the search's plots/
+// The first failing trial's last frame in its accumulated plastic strain, with the outline of
+// its shear band (the slip surface), in the search's plots/.
+inline constexpr char kFosSlipSurfacePlot[] = "fos_slip_surface.png";
 // "F_1.2500": the folder of the trial with factor F (four decimals: factors closer than 1e-4
 // are one trial).
 inline std::string fos_trial_folder(double factor) {

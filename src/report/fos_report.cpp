@@ -10,6 +10,8 @@
 #include "contract/run_folder.hpp"
 #include "core/atomic_file.hpp"
 #include "render/chart_plotter.hpp"
+#include "render/input_error.hpp"
+#include "render/run_frame_drawing.hpp"
 #include "report/case_report.hpp"
 #include "report/json_path.hpp"
 #include "report/number_cell.hpp"
@@ -242,6 +244,15 @@ mstch::node failing_frame(const std::vector<Trial>& trials, const fs::path& fold
                                   : std::string()}};
   if (!last.empty()) {
     out["src"] = first->folder + "/" + contract::kFramesFolder + "/" + last;
+  }
+  // The slip surface (docs/method.md §24): its last frame drawn again in the plastic strain.
+  try {
+    render::draw_run_frame(folder / first->folder, render::RunFrameDrawing{},
+                           folder / contract::kPlotsFolder / contract::kFosSlipSurfacePlot);
+    out["slip_surface"] =
+        std::string(contract::kPlotsFolder) + "/" + contract::kFosSlipSurfacePlot;
+  } catch (const render::InputError&) {
+    // A trial folder without frames: the report says so below.
   }
   return out;
 }

@@ -309,6 +309,13 @@ TEST(FosCommandEndToEnd, ASearchWritesItsTrialsFosJsonAndReportAndARerunSkipsThe
   EXPECT_EQ(m[fos::kTrials][0][fos::trial::kFolder], "trials/F_0.5000");
   EXPECT_EQ(first.exit_code == contract::kOk, m[fos::kStatus] == fos::status::kFound) << m.dump(2);
   expect_report_numbers_match(out, static_cast<int>(m[fos::kTrials].size()) * 3);
+  // A trial failed (F = 3 at least): its slip surface is drawn from its particle frames.
+  if (m[fos::kBracket].is_object()) {
+    EXPECT_TRUE(fs::exists(out / contract::kPlotsFolder / contract::kFosSlipSurfacePlot));
+    EXPECT_NE(testing::read_text(out / contract::kReport)
+                  .find(std::string("src=\"plots/") + contract::kFosSlipSurfacePlot + "\""),
+              std::string::npos);
+  }
 
   const auto second = run_sphwall(small_search(out));
   EXPECT_EQ(second.exit_code, first.exit_code) << second.output;
