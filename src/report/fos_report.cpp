@@ -10,6 +10,8 @@
 #include "contract/run_folder.hpp"
 #include "core/atomic_file.hpp"
 #include "render/chart_plotter.hpp"
+#include "render/input_error.hpp"
+#include "render/run_frame_drawing.hpp"
 #include "report/case_report.hpp"
 #include "report/json_path.hpp"
 #include "report/number_cell.hpp"
@@ -95,6 +97,8 @@ mstch::node criterion(const std::vector<Trial>& trials) {
         row("full reduction reached after", reduction::kRampTime, "s", 1.0),
         row("final window judged", reduction::kWindow, "s", 1.0),
         row("monitor growth allowed in the window", reduction::kGrowthLimit, "mm", 1e3),
+        row("monitor displacement allowed since t_r (0: no limit)", reduction::kDisplacementLimit,
+            "mm", 1e3),
         row("wall sliding limit |Δx|", reduction::kWallSlidingLimit, "mm", 1e3),
         row("wall tilt limit |Δθ|", reduction::kWallTiltLimit, "°", 1.0),
     };
@@ -102,12 +106,89 @@ mstch::node criterion(const std::vector<Trial>& trials) {
     for (const auto& m : sr.value(reduction::kMaterials, json::array())) {
       if (m.is_string()) materials += (materials.empty() ? "" : ", ") + m.get<std::string>();
     }
+    std::string effects;
+    mstch::node artificial_stress = false;
+    for (const auto& e : t.summary.value(summary::kEffects, json::array())) {
+      const std::string name = e.value(summary::effect::kName, std::string());
+      effects += (effects.empty() ? "" : ", ") + name;
+      if (name == "artificial_stress") {
+        artificial_stress = e.value(summary::effect::kReason, std::string());
+      }
+    }
     return mstch::map{
         {"table", mstch::map{{"rows", rows}}},
         {"source", source},
+        {"effects", effects},
+        {"artificial_stress", artificial_stress},
         {"materials", materials.empty() ? std::string("the scene's soils") : materials}};
   }
   return false;
+}
+
+// A cell of the accuracy table: fos.json's number at `key`, or a dash.
+mstch::map manifest_cell(const json& manifest, const std::string& key, double scale,
+                         const std::string& column, int digits = 4) {
+  const json* node = find_path(manifest, key);
+  if (node && node->is_number()) {
+    return mstch::map{{"cell", in_column(number_cell(node->get<double>(),
+                                                     {contract::kFosManifest, key}, scale, digits),
+                                         column)}};
+  }
+  return mstch::map{{"cell", false}, {"text", std::string("—")}, {"column", column}};
+}
+
+// What the factor's accuracy costs: this search beside the same one at a coarser dx
+// (DIR/coarser/), and in words how far the factor moved and how much longer the finer took.
+mstch::node accuracy_cost(const json& manifest) {
+  const json& coarser = manifest.value(fos::kCoarser, json(nullptr));
+  if (!coarser.is_object()) return false;
+  namespace c = fos::coarser;
+  const std::string k = std::string(fos::kCoarser) + ".";
+  auto row = [&](const std::string& label, const std::string& dx, const std::string& fos_key,
+                 const std::string& width, const std::string& seconds, std::string count) {
+    return mstch::map{{"label", label},
+                      {"cells", mstch::array{manifest_cell(manifest, dx, 1.0, "dx"),
+                                             manifest_cell(manifest, fos_key, 1.0, "fos",
+                                                           kFactorDigits),
+                                             manifest_cell(manifest, width, 1.0, "width"),
+                                             mstch::map{{"cell", false},
+                                                        {"text", std::move(count)},
+                                                        {"column", std::string("trials")}},
+                                             manifest_cell(manifest, seconds, 1.0, "seconds")}}};
+  };
+  const std::size_t trials = manifest.value(fos::kTrials, json::array()).size();
+  mstch::array rows{
+      row("this search", fos::kDx, fos::kFos, std::string(fos::kBracket) + "." + fos::bracket::kWidth,
+          fos::kTotalWallSeconds, std::to_string(trials)),
+      row(std::string("coarser (") + coarser.value(c::kStatus, std::string("not run")) + ")",
+          k + c::kDx, k + c::kFos, k + c::kBracketWidth, k + c::kTotalWallSeconds,
+          std::to_string(coarser.value(c::kTrialCount, 0)))};
+  std::string summary;
+  const json fine = manifest.value(fos::kFos, json(nullptr));
+  const json coarse = coarser.value(c::kFos, json(nullptr));
+  const json fine_s = manifest.value(fos::kTotalWallSeconds, json(nullptr));
+  const json coarse_s = coarser.value(c::kTotalWallSeconds, json(nullptr));
+  if (fine.is_number() && coarse.is_number() && coarse.get<double>() > 0.0) {
+    const double f = fine.get<double>(), fc = coarse.get<double>();
+    summary = fmt::format(
+        "From dx = {:.4g} m to {:.4g} m the factor moved by {:+.4f} ({:+.1f} %), against a "
+        "bracket of {:.4f} at the finer dx",
+        coarser.value(c::kDx, 0.0), manifest.value(fos::kDx, 0.0), f - fc, 100.0 * (f - fc) / fc,
+        find_path(manifest, std::string(fos::kBracket) + "." + fos::bracket::kWidth)
+            ->get<double>());
+    if (fine_s.is_number() && coarse_s.is_number() && coarse_s.get<double>() > 0.0) {
+      summary += fmt::format("; the finer search took {:.1f} times as long",
+                             fine_s.get<double>() / coarse_s.get<double>());
+    }
+    summary += ".";
+  } else {
+    summary = "The coarser search has no factor (" +
+              coarser.value(c::kStatus, std::string("not run")) +
+              "), so the factor's change with dx is not known.";
+  }
+  return mstch::map{{"rows", rows},
+                    {"summary", summary},
+                    {"folder", coarser.value(c::kFolder, std::string("coarser"))}};
 }
 
 // The monitored displacement at the end of each trial against its F; the failing trials marked.
@@ -163,6 +244,15 @@ mstch::node failing_frame(const std::vector<Trial>& trials, const fs::path& fold
                                   : std::string()}};
   if (!last.empty()) {
     out["src"] = first->folder + "/" + contract::kFramesFolder + "/" + last;
+  }
+  // The slip surface (docs/method.md §24): its last frame drawn again in the plastic strain.
+  try {
+    render::draw_run_frame(folder / first->folder, render::RunFrameDrawing{},
+                           folder / contract::kPlotsFolder / contract::kFosSlipSurfacePlot);
+    out["slip_surface"] =
+        std::string(contract::kPlotsFolder) + "/" + contract::kFosSlipSurfacePlot;
+  } catch (const render::InputError&) {
+    // A trial folder without frames: the report says so below.
   }
   return out;
 }
@@ -325,6 +415,7 @@ fs::path write_fos_report(const fs::path& folder) {
       {"trials", rows},
       {"decisions", decisions},
       {"cost", mstch::map{{"rows", cost}}},
+      {"accuracy", accuracy_cost(manifest)},
       {"logs", fs::exists(folder / contract::kLogsFolder)},
   };
   const fs::path html = folder / contract::kReport;

@@ -1,10 +1,13 @@
 #include "model/effects/artificial_stress.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "core/parallel.hpp"
 #include "model/component.hpp"
 #include "model/effects/dummy_boundary.hpp"
+#include "model/effects/strength_reduction.hpp"
 
 namespace sphwall {
 
@@ -60,6 +63,9 @@ namespace {
 void declare(Declarations& d) {
   d.real("epsilon", "-", "0.5", {0.0, 2.0},
          "ε of the Gray–Monaghan–Swift artificial stress R = −ε σ'/ρ² (tensile σ')");
+  d.real("epsilon_in_fos_trial", "-", "0.2", {0.0, 2.0},
+         "ε in a strength-reduction trial ([fos] with a monitor), where ε = 0.5 biases the "
+         "equilibrium tested (docs/method.md §6)");
   d.flag("implied_by_cohesion", true,
          "add the artificial stress when a material has cohesion (false: only if listed)");
   d.real("exponent", "-", "2.55", {1.0, 10.0},
@@ -76,13 +82,16 @@ std::optional<std::string> implied(const Scene& scene) {
   return "implied by cohesion > 0";
 }
 
+// A strength-reduction trial asks whether the soil stands: it takes its own, smaller ε (§6).
 std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reason) {
   const Scene& scene = ctx.scene;
   const Section s = scene.section("artificial_stress");
   const auto kernel = make_kernel(scene.kernel, scene.smoothing_length());
-  return one_effect(std::make_unique<ArtificialStress>(s.real("epsilon"), s.real("exponent"),
-                                                       kernel->value(scene.dx)),
-                    reason);
+  const bool trial = is_strength_reduction_trial(scene);
+  const double epsilon = s.real(trial ? "epsilon_in_fos_trial" : "epsilon");
+  return one_effect(
+      std::make_unique<ArtificialStress>(epsilon, s.real("exponent"), kernel->value(scene.dx)),
+      trial ? fmt::format("{}; ε = {:g}, a strength-reduction trial's", reason, epsilon) : reason);
 }
 
 }  // namespace

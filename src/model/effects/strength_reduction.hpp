@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/effect.hpp"
+#include "model/scene.hpp"
 
 namespace sphwall {
 
@@ -28,12 +29,16 @@ struct StrengthReductionCriterion {
   std::vector<Vec2> monitor_points;  // as declared
   double window = 0.5;               // s
   double growth_limit = 0.01;        // m
+  double displacement_limit = 0.0;   // m since t_r; 0: none
   double wall_sliding_limit = 0.01;  // × H
   double wall_tilt_limit = 1.0;      // deg
 };
 
 // F(t) of the header's formula.
 double reduction_factor_at(const StrengthReductionSpec& spec, double time);
+
+// Whether the scene is a strength-reduction trial: its [fos] table names a monitoring point.
+bool is_strength_reduction_trial(const Scene& scene);
 
 class StrengthReduction final : public Effect,
                                 public AdjustsMaterials,
