@@ -88,7 +88,7 @@ TEST(ArtificialStress, InvariantUnderRotationOfTheFrame) {
   auto sim = block();
   const ArtificialStress& as = artificial_stress_of(*sim);
   Mat2 samples[3];
-  samples[0] << 1.2e4, 3.0e3, 3.0e3, -4.0e4;  // one tensile principal value
+  samples[0] << 1.2e4, 3.0e3, 3.0e3, -4.0e4;   // one tensile principal value
   samples[1] << 2.0e4, -6.0e3, -6.0e3, 9.0e3;  // two
   samples[2] << -5.0e3, 1.5e4, 1.5e4, -2.0e4;  // one, with both normal components compressive
   for (const Mat2& sigma : samples) {
@@ -114,8 +114,8 @@ TEST(ArtificialStress, InThePairSums) {
   const double h = sim->loop->kernel().smoothing_length();
   std::vector<Vec2> pair_velocity(sim->loop->neighbours().boundary.total(), Vec2::Zero());
   std::vector<Vec2> pair_acceleration(pair_velocity.size(), Vec2::Zero());
-  StepContext ctx{p, sim->loop->neighbours(), sim->loop->kernel(), pair_velocity,
-                  pair_acceleration, 0.0, 0.0};
+  StepContext ctx{
+      p, sim->loop->neighbours(), sim->loop->kernel(), pair_velocity, pair_acceleration, 0.0, 0.0};
   ArtificialStress& as = artificial_stress_of(*sim);
 
   for (std::size_t i = 0; i < n; ++i) {
@@ -144,6 +144,49 @@ TEST(ArtificialStress, InThePairSums) {
     }
   }
   EXPECT_GT(pushed, 50u);
+}
+
+// The shortcuts of forces() (no R for clearly compressive particles, no term for a pair with
+// R_i = R_j = 0) change no bit of the sums: on the tiny block on its floor, under a stress that
+// turns from compression to tension across the block and rotates along it, its accelerations
+// and the dummies' shares equal those of the sum over every pair exactly.
+TEST(ArtificialStress, SkippingZeroPairsChangesNoBit) {
+  const Catalogue catalogue;
+  auto sim =
+      make_simulation(load_scene(testing::source_dir() / "tests" / "scenes" / "tiny_block.toml",
+                                 {"effects=[\"artificial_stress\"]"}, catalogue.parameters()),
+                      catalogue);
+  sim->loop->initialise();
+  ParticleSet& p = sim->particles;
+  const std::size_t n = p.soil_count();
+  const std::size_t pairs = sim->loop->neighbours().boundary.total();
+  ASSERT_GT(pairs, 0u);
+  std::vector<Vec2> pair_velocity(pairs, Vec2::Zero());
+  std::vector<Vec2> fast_shares(pairs, Vec2::Zero()), reference_shares(pairs, Vec2::Zero());
+  StepContext fast{
+      p, sim->loop->neighbours(), sim->loop->kernel(), pair_velocity, fast_shares, 0.0, 0.0};
+  StepContext reference{
+      p, sim->loop->neighbours(), sim->loop->kernel(), pair_velocity, reference_shares, 0.0, 0.0};
+  ArtificialStress& as = artificial_stress_of(*sim);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& x = p.position[i];
+    p.stress[i].plane =
+        principal(-3.0e4 + 5.0e4 * x.x() / 0.2, -1.0e4 + 2.0e4 * x.y() / 0.1, deg(300.0 * x.x()));
+  }
+  for (std::size_t i = 0; i < n; ++i) p.acceleration[i].setZero();
+  as.forces_over_every_pair(reference);
+  const std::vector<Vec2> expected(p.acceleration.begin(), p.acceleration.begin() + n);
+  for (std::size_t i = 0; i < n; ++i) p.acceleration[i].setZero();
+  as.forces(fast);
+  EXPECT_GT(as.tensile_count(), n / 5);  // a mix: the shortcuts and the full sums both taken
+  EXPECT_LT(as.tensile_count(), 4 * n / 5);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(p.acceleration[i], expected[i]) << i;
+    moved += expected[i] != Vec2::Zero();
+  }
+  EXPECT_GT(moved, n / 5);
+  for (std::size_t k = 0; k < pairs; ++k) EXPECT_EQ(fast_shares[k], reference_shares[k]) << k;
 }
 
 }  // namespace

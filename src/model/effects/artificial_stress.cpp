@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/parallel.hpp"
@@ -28,7 +29,71 @@ Mat2 ArtificialStress::artificial_stress(const Mat2& s, double density) const {
   return r;
 }
 
+namespace {
+
+// Whether both principal stresses are below zero by more than the rounding of the principal
+// frame (a few ulp of |σ|): the largest is σ_mean + √(((σxx − σyy)/2)² + σxy²) (Mohr's circle).
+bool clearly_compressive(const Mat2& s) {
+  constexpr double kMargin = 1e-9;  // relative; the frame's rounding is ~1e-15 of |σ|
+  const double mean = 0.5 * (s(0, 0) + s(1, 1));
+  const double half_difference = 0.5 * (s(0, 0) - s(1, 1));
+  const double radius = std::sqrt(half_difference * half_difference + s(0, 1) * s(0, 1));
+  return mean + radius < -kMargin * (std::abs(mean) + radius);
+}
+
+}  // namespace
+
+bool ArtificialStress::prepare(const ParticleSet& p) {
+  r_.resize(p.soil_count());
+  tensile_.resize(p.soil_count());
+  for_each_particle(p.soil_count(), [&](std::size_t i) {
+    const Mat2& sigma = p.stress[i].plane;
+    r_[i] = clearly_compressive(sigma) ? Mat2::Zero() : artificial_stress(sigma, p.density[i]);
+    tensile_[i] = r_[i] != Mat2::Zero();
+  });
+  return std::find(tensile_.begin(), tensile_.end(), 1) != tensile_.end();
+}
+
+std::size_t ArtificialStress::tensile_count() const {
+  return static_cast<std::size_t>(std::count(tensile_.begin(), tensile_.end(), 1));
+}
+
+// A skipped pair's term is m_j f^n (0 + 0)·∇W = ±0, and a + (±0) = a: the sums are those of
+// forces_over_every_pair() bit for bit (up to the sign of a zero).
 void ArtificialStress::forces(StepContext& ctx) {
+  ParticleSet& p = ctx.particles;
+  if (!prepare(p)) return;
+  const std::size_t first_dummy = p.soil_count();
+  for_each_particle(p.soil_count(), [&](std::size_t i) {
+    const bool tensile_i = tensile_[i] != 0;
+    Vec2 a = Vec2::Zero();
+    const auto& inner = ctx.neighbours.inner;
+    std::size_t k = inner.begin_index(i);
+    for (const auto& e : inner.row(i)) {
+      const std::size_t entry = k++;
+      if (!tensile_i && tensile_[e.j] == 0) continue;
+      const double f = std::pow(inner.value(entry) * inverse_reference_, exponent_);
+      a += p.mass[e.j] * f * ((r_[i] + r_[e.j]) * e.grad(p.position[i] - p.position[e.j]));
+    }
+    // A dummy's R is that of its soil particle reflected (dummy_stress): zero with R_i.
+    if (tensile_i) {
+      const auto& boundary = ctx.neighbours.boundary;
+      k = boundary.begin_index(i);
+      for (const auto& e : boundary.row(i)) {
+        const std::size_t b = static_cast<std::size_t>(e.j) - first_dummy;
+        const Mat2 rb = dummy_stress(r_[i], p.boundary_reflection[b], p.boundary_slip[b]);
+        const double f = std::pow(boundary.value(k) * inverse_reference_, exponent_);
+        const Vec2 share = p.mass[i] * f * ((r_[i] + rb) * e.grad(p.position[i] - p.position[e.j]));
+        a += share;
+        // The dummy's owner takes it back (StepContext::boundary_pair_acceleration).
+        ctx.boundary_pair_acceleration[k++] += share;
+      }
+    }
+    p.acceleration[i] += a;
+  });
+}
+
+void ArtificialStress::forces_over_every_pair(StepContext& ctx) {
   ParticleSet& p = ctx.particles;
   r_.resize(p.soil_count());
   for_each_particle(p.soil_count(), [&](std::size_t i) {
@@ -51,7 +116,6 @@ void ArtificialStress::forces(StepContext& ctx) {
       const double f = std::pow(boundary.value(k) * inverse_reference_, exponent_);
       const Vec2 share = p.mass[i] * f * ((r_[i] + rb) * e.grad(p.position[i] - p.position[e.j]));
       a += share;
-      // The dummy's owner takes it back (StepContext::boundary_pair_acceleration).
       ctx.boundary_pair_acceleration[k++] += share;
     }
     p.acceleration[i] += a;
@@ -98,10 +162,14 @@ std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reas
 
 EffectComponent artificial_stress_component() {
   return {.name = "artificial_stress",
-          .meaning = "Gray–Monaghan–Swift artificial stress against tensile instability (paper "
-                     "eqs. 10–16, docs/method.md §6); implied by a cohesive material",
-          .placement = Placement::Bodies, .table = "artificial_stress", .declare = declare,
-          .implied = implied, .build = build};
+          .meaning =
+              "Gray–Monaghan–Swift artificial stress against tensile instability (paper "
+              "eqs. 10–16, docs/method.md §6); implied by a cohesive material",
+          .placement = Placement::Bodies,
+          .table = "artificial_stress",
+          .declare = declare,
+          .implied = implied,
+          .build = build};
 }
 
 }  // namespace sphwall

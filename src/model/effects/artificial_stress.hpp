@@ -4,6 +4,10 @@
 // where R_i is built in the principal frame of σ_i: R'_a = −ε σ'_a / ρ_i² for each tensile
 // principal stress σ'_a > 0, else 0, then rotated back. Only constructed when a scene lists it
 // or carries cohesion; its per-particle R lives here and nowhere else.
+// A pair adds m_j f^n (R_i + R_j)·∇W only when R_i or R_j is non-zero: in a soil mostly in
+// compression most pairs add an exact zero, and forces() skips them (and their f^n) without
+// changing a bit of the sum; a particle whose principal stresses are both clearly compressive
+// skips the principal frame too (its R is zero whatever the rounding of the frame).
 #pragma once
 
 #include <vector>
@@ -19,20 +23,28 @@ class ArtificialStress final : public Effect {
   std::string_view name() const override { return "artificial_stress"; }
   // f_ij = (W_ij / W(Δd))ⁿ reads the kernel values.
   Capabilities capabilities() const override {
-    return {.phases = {Phase::Forces},
-            .reads_kernel_values = true,
-            .writes_dummy_pair_forces = true};
+    return {
+        .phases = {Phase::Forces}, .reads_kernel_values = true, .writes_dummy_pair_forces = true};
   }
   void forces(StepContext& ctx) override;
+  // The same sum over every pair, zero terms included, without the shortcuts of forces(): the
+  // reference that tests hold forces() to.
+  void forces_over_every_pair(StepContext& ctx);
 
   // R_i for one stress state (exposed for tests), paper eqs. 12–16.
   Mat2 artificial_stress(const Mat2& sigma, double density) const;
+  // Particles with a non-zero R in the last forces() call (exposed for tests and measurement).
+  std::size_t tensile_count() const;
 
  private:
   double epsilon_;
   double exponent_;
   double inverse_reference_;  // 1 / W(Δd, h)
+  // R_i and whether it is non-zero, for every soil particle; returns whether any is.
+  bool prepare(const ParticleSet& p);
+
   std::vector<Mat2> r_;
+  std::vector<unsigned char> tensile_;  // R_i ≠ 0
 };
 
 }  // namespace sphwall
