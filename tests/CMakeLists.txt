@@ -14,6 +14,7 @@ add_executable(unit_tests
   core/test_thread_choice.cpp
   config/test_scene_loader.cpp
   model/test_artificial_stress.cpp
+  model/test_kernel_power_table.cpp
   model/test_boundary.cpp
   model/test_drucker_prager.cpp
   model/test_strength_reduction.cpp

@@ -149,44 +149,98 @@ TEST(ArtificialStress, InThePairSums) {
 // The shortcuts of forces() (no R for clearly compressive particles, no term for a pair with
 // R_i = R_j = 0) change no bit of the sums: on the tiny block on its floor, under a stress that
 // turns from compression to tension across the block and rotates along it, its accelerations
-// and the dummies' shares equal those of the sum over every pair exactly.
-TEST(ArtificialStress, SkippingZeroPairsChangesNoBit) {
-  const Catalogue catalogue;
-  auto sim =
-      make_simulation(load_scene(testing::source_dir() / "tests" / "scenes" / "tiny_block.toml",
-                                 {"effects=[\"artificial_stress\"]"}, catalogue.parameters()),
-                      catalogue);
-  sim->loop->initialise();
-  ParticleSet& p = sim->particles;
-  const std::size_t n = p.soil_count();
-  const std::size_t pairs = sim->loop->neighbours().boundary.total();
-  ASSERT_GT(pairs, 0u);
-  std::vector<Vec2> pair_velocity(pairs, Vec2::Zero());
-  std::vector<Vec2> fast_shares(pairs, Vec2::Zero()), reference_shares(pairs, Vec2::Zero());
-  StepContext fast{
-      p, sim->loop->neighbours(), sim->loop->kernel(), pair_velocity, fast_shares, 0.0, 0.0};
-  StepContext reference{
-      p, sim->loop->neighbours(), sim->loop->kernel(), pair_velocity, reference_shares, 0.0, 0.0};
-  ArtificialStress& as = artificial_stress_of(*sim);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& x = p.position[i];
-    p.stress[i].plane =
-        principal(-3.0e4 + 5.0e4 * x.x() / 0.2, -1.0e4 + 2.0e4 * x.y() / 0.1, deg(300.0 * x.x()));
+// and the dummies' shares equal those of the sum over every pair exactly (at n = 1.5, where
+// f^n is std::pow's in both; kernel_power_table.hpp).
+// The tiny block on its floor with the artificial stress listed, under a stress that turns from
+// compression to tension across the block and rotates along it.
+struct MixedStressBlock {
+  explicit MixedStressBlock(const std::string& exponent) {
+    const Catalogue catalogue;
+    sim = make_simulation(
+        load_scene(testing::source_dir() / "tests" / "scenes" / "tiny_block.toml",
+                   {"effects=[\"artificial_stress\"]", "artificial_stress.exponent=" + exponent},
+                   catalogue.parameters()),
+        catalogue);
+    sim->loop->initialise();
+    ParticleSet& p = sim->particles;
+    for (std::size_t i = 0; i < p.soil_count(); ++i) {
+      const Vec2& x = p.position[i];
+      p.stress[i].plane =
+          principal(-3.0e4 + 5.0e4 * x.x() / 0.2, -1.0e4 + 2.0e4 * x.y() / 0.1, deg(300.0 * x.x()));
+    }
   }
-  for (std::size_t i = 0; i < n; ++i) p.acceleration[i].setZero();
-  as.forces_over_every_pair(reference);
-  const std::vector<Vec2> expected(p.acceleration.begin(), p.acceleration.begin() + n);
-  for (std::size_t i = 0; i < n; ++i) p.acceleration[i].setZero();
-  as.forces(fast);
+  // The accelerations and dummy shares of one call of `sum` (forces or the reference).
+  template <class Sum>
+  std::pair<std::vector<Vec2>, std::vector<Vec2>> run(Sum sum) {
+    ParticleSet& p = sim->particles;
+    std::vector<Vec2> pair_velocity(sim->loop->neighbours().boundary.total(), Vec2::Zero());
+    std::vector<Vec2> shares(pair_velocity.size(), Vec2::Zero());
+    StepContext ctx{p,  sim->loop->neighbours(), sim->loop->kernel(), pair_velocity, shares, 0.0,
+                    0.0};
+    for (std::size_t i = 0; i < p.soil_count(); ++i) p.acceleration[i].setZero();
+    sum(artificial_stress_of(*sim), ctx);
+    return {std::vector<Vec2>(p.acceleration.begin(), p.acceleration.begin() + p.soil_count()),
+            shares};
+  }
+  std::unique_ptr<Simulation> sim;
+};
+
+void fast(ArtificialStress& as, StepContext& ctx) { as.forces(ctx); }
+void every_pair(ArtificialStress& as, StepContext& ctx) { as.forces_over_every_pair(ctx); }
+
+TEST(ArtificialStress, SkippingZeroPairsChangesNoBit) {
+  MixedStressBlock block("1.5");
+  const std::size_t n = block.sim->particles.soil_count();
+  const auto [expected, expected_shares] = block.run(every_pair);
+  const auto [a, shares] = block.run(fast);
+  ASSERT_GT(shares.size(), 0u);
+  const ArtificialStress& as = artificial_stress_of(*block.sim);
   EXPECT_GT(as.tensile_count(), n / 5);  // a mix: the shortcuts and the full sums both taken
   EXPECT_LT(as.tensile_count(), 4 * n / 5);
   std::size_t moved = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    EXPECT_EQ(p.acceleration[i], expected[i]) << i;
+    EXPECT_EQ(a[i], expected[i]) << i;
     moved += expected[i] != Vec2::Zero();
   }
   EXPECT_GT(moved, n / 5);
-  for (std::size_t k = 0; k < pairs; ++k) EXPECT_EQ(fast_shares[k], reference_shares[k]) << k;
+  for (std::size_t k = 0; k < shares.size(); ++k) EXPECT_EQ(shares[k], expected_shares[k]) << k;
+}
+
+// With the table (default n = 2.55) each f^n is within 1e-14 A of std::pow's, A = (W(0)/W(Δd))^n
+// the largest (kernel_power_table.hpp; its rounding, ≤ 1e-15 f^n, is below that), so
+//   |a_i − a_i,ref| ≤ 1e-14 A Σ_j m ‖R_i + R_j‖ ‖∇W_ij‖   (soil and dummy partners),
+// taken twice over for the rounding of the products; the dummies' shares likewise.
+TEST(ArtificialStress, TabledPowerAgreesWithStdPowToRoundOff) {
+  MixedStressBlock block("2.55");
+  const auto [expected, expected_shares] = block.run(every_pair);
+  const auto [a, shares] = block.run(fast);
+  const ParticleSet& p = block.sim->particles;
+  const auto& lists = block.sim->loop->neighbours();
+  const auto& kernel = block.sim->loop->kernel();
+  const double dx = 0.02;
+  const double largest = std::pow(kernel.value(0.0) / kernel.value(dx), 2.55);
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < p.soil_count(); ++i) {
+    const ArtificialStress& as = artificial_stress_of(*block.sim);
+    const Mat2 ri = as.artificial_stress(p.stress[i].plane, p.density[i]);
+    double scale = 0.0;
+    for (const auto& e : lists.inner.row(i)) {
+      const Mat2 rj = as.artificial_stress(p.stress[e.j].plane, p.density[e.j]);
+      scale += p.mass[e.j] * (ri + rj).norm() * e.grad(p.position[i] - p.position[e.j]).norm();
+    }
+    // A dummy's R is R_i reflected: ‖R_i + R_B‖ ≤ 2 ‖R_i‖.
+    std::size_t k = lists.boundary.begin_index(i);
+    for (const auto& e : lists.boundary.row(i)) {
+      const double share_scale =
+          p.mass[i] * 2.0 * ri.norm() * e.grad(p.position[i] - p.position[e.j]).norm();
+      EXPECT_LE((shares[k] - expected_shares[k]).norm(), 2e-14 * largest * share_scale) << k;
+      scale += share_scale;
+      ++k;
+    }
+    EXPECT_LE((a[i] - expected[i]).norm(), 2e-14 * largest * scale) << i;
+    differing += a[i] != expected[i];
+  }
+  EXPECT_GT(differing, 0u);  // the table is in use (else this test says nothing)
 }
 
 }  // namespace

@@ -58,11 +58,15 @@ std::size_t ArtificialStress::tensile_count() const {
   return static_cast<std::size_t>(std::count(tensile_.begin(), tensile_.end(), 1));
 }
 
-// A skipped pair's term is m_j f^n (0 + 0)·∇W = ±0, and a + (±0) = a: the sums are those of
-// forces_over_every_pair() bit for bit (up to the sign of a zero).
+// A skipped pair's term is m_j f^n (0 + 0)·∇W = ±0, and a + (±0) = a: the skips change no bit
+// of the sums of forces_over_every_pair(); the table changes f^n by under 1e-14 of its largest.
 void ArtificialStress::forces(StepContext& ctx) {
   ParticleSet& p = ctx.particles;
   if (!prepare(p)) return;
+  const double peak = ctx.kernel.value(0.0);
+  if (!power_.built_for(peak, reference_, exponent_)) {
+    power_ = KernelPowerTable(peak, reference_, exponent_);
+  }
   const std::size_t first_dummy = p.soil_count();
   for_each_particle(p.soil_count(), [&](std::size_t i) {
     const bool tensile_i = tensile_[i] != 0;
@@ -72,7 +76,7 @@ void ArtificialStress::forces(StepContext& ctx) {
     for (const auto& e : inner.row(i)) {
       const std::size_t entry = k++;
       if (!tensile_i && tensile_[e.j] == 0) continue;
-      const double f = std::pow(inner.value(entry) * inverse_reference_, exponent_);
+      const double f = power_(inner.value(entry));
       a += p.mass[e.j] * f * ((r_[i] + r_[e.j]) * e.grad(p.position[i] - p.position[e.j]));
     }
     // A dummy's R is that of its soil particle reflected (dummy_stress): zero with R_i.
@@ -82,7 +86,7 @@ void ArtificialStress::forces(StepContext& ctx) {
       for (const auto& e : boundary.row(i)) {
         const std::size_t b = static_cast<std::size_t>(e.j) - first_dummy;
         const Mat2 rb = dummy_stress(r_[i], p.boundary_reflection[b], p.boundary_slip[b]);
-        const double f = std::pow(boundary.value(k) * inverse_reference_, exponent_);
+        const double f = power_(boundary.value(k));
         const Vec2 share = p.mass[i] * f * ((r_[i] + rb) * e.grad(p.position[i] - p.position[e.j]));
         a += share;
         // The dummy's owner takes it back (StepContext::boundary_pair_acceleration).
