@@ -13,6 +13,21 @@ void for_each_particle(std::size_t count, Body&& body) {
   for (long i = 0; i < n; ++i) body(static_cast<std::size_t>(i));
 }
 
+// for_each_particle for work of a few nanoseconds a particle (a gravity kick, a damping force,
+// a scan of the boundary rows): below kLightLoopSerialBelow particles it runs on the calling
+// thread, without the fork and barrier of a parallel loop, which cost more than the work.
+// Measured on the default paper case (2,319 particles): gravity 1.2 µs a call on one thread,
+// 275 µs a call on 2 threads of a loaded 2-core machine (README, "The user's cases"). Each
+// particle's result is the same either way.
+inline constexpr std::size_t kLightLoopSerialBelow = 10000;
+
+template <class Body>
+void for_each_particle_light(std::size_t count, Body&& body) {
+  const long n = static_cast<long>(count);
+#pragma omp parallel for schedule(static) if (count >= kLightLoopSerialBelow)
+  for (long i = 0; i < n; ++i) body(static_cast<std::size_t>(i));
+}
+
 // Runs body(begin, end) on consecutive blocks of `block` particles, the blocks shared among
 // the threads as for_each_particle shares particles: for a pass that does a second piece of
 // work on a block while its particles are still in cache.

@@ -12,7 +12,7 @@ void FixedBoundaryLoad::forces(StepContext& ctx) {
   const ParticleSet& p = ctx.particles;
   const std::size_t n = p.soil_count();
   per_particle_.assign(n, Vec2::Zero());
-  for_each_particle(n, [&](std::size_t i) {
+  for_each_particle_light(n, [&](std::size_t i) {
     Vec2 on_soil = Vec2::Zero();
     std::size_t k = ctx.neighbours.boundary.begin_index(i);
     for (const auto& e : ctx.neighbours.boundary.row(i)) {

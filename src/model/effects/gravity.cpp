@@ -34,7 +34,7 @@ GravitySchedule gravity_schedule(const Scene& scene) {
 void Gravity::forces(StepContext& ctx) {
   const double g = schedule_.at(ctx.time);
   ParticleSet& p = ctx.particles;
-  for_each_particle(p.soil_count(), [&](std::size_t i) { p.acceleration[i].y() -= g; });
+  for_each_particle_light(p.soil_count(), [&](std::size_t i) { p.acceleration[i].y() -= g; });
 }
 
 namespace {
@@ -55,8 +55,11 @@ std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reas
 }  // namespace
 
 EffectComponent gravity_component() {
-  return {.name = "gravity", .meaning = "body force g(t) from [gravity] (docs/method.md §14)",
-          .table = "gravity", .declare = declare, .build = build};
+  return {.name = "gravity",
+          .meaning = "body force g(t) from [gravity] (docs/method.md §14)",
+          .table = "gravity",
+          .declare = declare,
+          .build = build};
 }
 
 }  // namespace sphwall

@@ -10,9 +10,8 @@ namespace sphwall {
 void VelocityDamping::forces(StepContext& ctx) {
   if (ctx.time >= until_) return;
   ParticleSet& p = ctx.particles;
-  for_each_particle(p.soil_count(), [&](std::size_t i) {
-    p.acceleration[i] -= rate_ * p.velocity[i];
-  });
+  for_each_particle_light(p.soil_count(),
+                          [&](std::size_t i) { p.acceleration[i] -= rate_ * p.velocity[i]; });
 }
 
 namespace {
@@ -35,7 +34,9 @@ std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reas
 EffectComponent velocity_damping_component() {
   return {.name = "velocity_damping",
           .meaning = "viscous damping −ζv for quasi-static settling (docs/method.md §15)",
-          .table = "velocity_damping", .declare = declare, .build = build};
+          .table = "velocity_damping",
+          .declare = declare,
+          .build = build};
 }
 
 }  // namespace sphwall
