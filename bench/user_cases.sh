@@ -6,7 +6,8 @@
 # the process's wall seconds (time to solution, setup and output included), the step loop's
 # seconds and particle-steps/s (summary.json), the artificial stress's share of the step loop
 # (effects[].seconds / loop_seconds), peak RSS, and a result to compare the builds by
-# (health.final_max_displacement_m). README "Performance" quotes its figures.
+# (health.final_max_displacement_m). README "Performance" quotes its figures. ONLY=WORD runs the
+# cases whose scene path contains WORD; END=S runs every case to S seconds.
 #   bench/user_cases.sh OLD/sphwall NEW/sphwall [REPS=2] [THREADS=1]
 set -euo pipefail
 OLD=$1
@@ -30,7 +31,8 @@ echo "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|"
 for rep in $(seq "$REPS"); do
   for run in "${RUNS[@]}"; do
     scene=${run%%:*}
-    end=${run##*:}
+    end=${END:-${run##*:}}
+    [[ "$scene" == *"${ONLY:-}"* ]] || continue
     for build in old new; do
       exe=$OLD
       [ "$build" = new ] && exe=$NEW
