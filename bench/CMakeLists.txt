@@ -5,6 +5,7 @@ find_package(benchmark REQUIRED)
 # gl_shims.cpp must live in the executable, which exports its symbols (as sphwall does).
 add_executable(render_frame_bench
   render_frame_bench.cpp
+  synthetic_frame.cpp
   ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp
 )
 target_compile_options(render_frame_bench PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})

@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -12,6 +13,10 @@
 #include <vtkZLibDataCompressor.h>
 
 #include <string>
+#include <utility>
+#include <vector>
+
+#include "contract/run_folder.hpp"
 
 #include "render/frame_plan.hpp"
 #include "render/scene_framing.hpp"
@@ -30,6 +35,7 @@ struct FrameBuilder {
   vtkNew<vtkDoubleArray> velocity;
   vtkNew<vtkIntArray> kind;
   vtkNew<vtkIntArray> body_id;
+  std::vector<std::pair<double, double>> outline;  // the wall's polygon (m), as the run writes it
 
   FrameBuilder() {
     points->SetDataTypeToDouble();
@@ -71,6 +77,11 @@ struct FrameBuilder {
     grid->GetPointData()->AddArray(velocity);
     grid->GetPointData()->AddArray(kind);
     grid->GetPointData()->AddArray(body_id);
+    vtkNew<vtkDoubleArray> wall;
+    wall->SetName(contract::wall_outline_field().c_str());
+    wall->SetNumberOfComponents(3);
+    for (const auto& [x, y] : outline) wall->InsertNextTuple3(x, y, 0.0);
+    grid->GetFieldData()->AddArray(wall);
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetFileName(vtu.c_str());
     writer->SetInputData(grid);
@@ -83,13 +94,19 @@ struct FrameBuilder {
 
 }  // namespace
 
-// 18,000 soil, 1,200 ground, 400 back boundary and 400 wall particles: 20,000.
-fs::path write_synthetic_frame(const fs::path& folder, int step) {
+// A soil block of columns × rows particles behind a 1 m × 1 m wall of 400, on a ground strip
+// 4 particles deep and beside a back boundary 4 wide: 20,000 particles (18,000 soil, 1,200
+// ground, 400 back boundary) or 40,000 (37,500 soil, 1,460 ground, 640 back boundary).
+fs::path write_synthetic_frame(const fs::path& folder, int step, SyntheticRun run) {
+  const bool large = run == SyntheticRun::FortyThousand;
+  const int columns = large ? 250 : 200, rows = large ? 150 : 90;
+  const double front = columns * kDx;
   FrameBuilder b;
-  b.add_block(0.0, 0.0, 200, 90, 0, 0, step);      // soil, 10 m × 4.5 m
-  b.add_block(-0.2, 0.0, 4, 100, 1, 1);            // back boundary
-  b.add_block(-0.2, -0.2, 300, 4, 1, 2);           // ground
-  b.add_block(10.0, 0.0, 20, 20, 1, kWallBodyId);  // wall, 1 m × 1 m
+  b.add_block(0.0, 0.0, columns, rows, 0, 0, step);            // soil
+  b.add_block(-0.2, 0.0, 4, large ? 160 : 100, 1, 1);          // back boundary
+  b.add_block(-0.2, -0.2, large ? 365 : 300, 4, 1, 2);         // ground
+  b.add_block(front, 0.0, 20, 20, 1, kWallBodyId);             // wall, 1 m × 1 m
+  b.outline = {{front, 0.0}, {front + 1.0, 0.0}, {front + 1.0, 1.0}, {front, 1.0}};
   const fs::path vtu = folder / ("particles_" + std::to_string(step) + ".vtu");
   b.write(vtu);
   return vtu;

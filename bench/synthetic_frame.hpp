@@ -1,6 +1,7 @@
-// The benchmarks' synthetic run frame: 20,000 particles at dx = 0.05 m (a soil block of 18,000
-// sliding towards a wall, ground, back boundary and wall) as a VTU file, drawn at the default
-// 1600×900; in a scratch folder removed afterwards.
+// The benchmarks' synthetic run frame: 20,000 or 40,000 particles at dx = 0.05 m (a soil block
+// sliding towards a wall, ground, back boundary and wall, with the wall's outline as the run
+// writes it) as a VTU file, drawn at the default 1600×900; in a scratch folder removed
+// afterwards.
 #pragma once
 
 #include <filesystem>
@@ -15,9 +16,12 @@ inline constexpr double kDx = 0.05;  // m
 inline constexpr int kWallBodyId = 3;
 inline constexpr render::ImageSize kImage{1600, 900};
 
+enum class SyntheticRun { TwentyThousand, FortyThousand };  // particles in the frame
+
 // Writes the frame into `folder` and returns its file. `step` > 0 moves the soil on, each
 // particle by `step` times 0.1 s of its velocity, for a sequence of frames that differ.
-std::filesystem::path write_synthetic_frame(const std::filesystem::path& folder, int step = 0);
+std::filesystem::path write_synthetic_frame(const std::filesystem::path& folder, int step = 0,
+                                            SyntheticRun run = SyntheticRun::TwentyThousand);
 
 // The renderer's style for `frame` at kImage: framing, speed scale and dx from that frame.
 render::FrameStyle style_for(const render::ParticleFrame& frame);
