@@ -10,16 +10,6 @@
 
 namespace sphwall::render {
 
-namespace {
-void set_text_style(vtkTextProperty* text, int font_size) {
-  use_figure_font(text);
-  text->SetFontSize(font_size);
-  text->SetColor(0.0, 0.0, 0.0);
-  text->BoldOff();
-  text->ItalicOff();
-  text->ShadowOff();
-}
-}  // namespace
 
 vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* colours,
                                                    const std::string& title,
@@ -41,8 +31,8 @@ vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* colours,
   bar->UnconstrainedFontSizeOn();
   bar->SetBarRatio(0.25);
   bar->SetTextPad(4);
-  set_text_style(bar->GetTitleTextProperty(), place.font_size);
-  set_text_style(bar->GetLabelTextProperty(), static_cast<int>(0.85 * place.font_size));
+  use_figure_text(bar->GetTitleTextProperty(), place.font_size);
+  use_figure_text(bar->GetLabelTextProperty(), static_cast<int>(0.85 * place.font_size));
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   bar->GetPositionCoordinate()->SetValue(place.left, place.bottom);
   bar->SetWidth(place.width);

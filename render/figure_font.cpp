@@ -8,4 +8,14 @@ void use_figure_font(vtkTextProperty* text) {
   text->SetFontFile(SPHWALL_FIGURE_FONT);
 }
 
+void use_figure_text(vtkTextProperty* text, int font_size) {
+  use_figure_font(text);
+  text->SetFontSize(font_size);
+  text->SetColor(0.0, 0.0, 0.0);
+  text->SetOpacity(1.0);
+  text->BoldOff();
+  text->ItalicOff();
+  text->ShadowOff();
+}
+
 }  // namespace sphwall::render

@@ -10,4 +10,8 @@ namespace sphwall::render {
 // Sets `text` to draw in the figures' typeface (size, colour and the rest untouched).
 void use_figure_font(vtkTextProperty* text);
 
+// The figures' plain text: their typeface at `font_size` points, black, upright, without bold
+// or shadow (placement and justification untouched).
+void use_figure_text(vtkTextProperty* text, int font_size);
+
 }  // namespace sphwall::render

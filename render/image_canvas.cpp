@@ -55,13 +55,7 @@ void ImageCanvas::write_text(const std::string& text, int font_size, int centre_
   vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
   if (!renderer) throw std::runtime_error("no text renderer (VTK's FreeType module)");
   vtkNew<vtkTextProperty> style;
-  use_figure_font(style);
-  style->SetFontSize(font_size);
-  style->SetColor(0.0, 0.0, 0.0);
-  style->SetOpacity(1.0);
-  style->BoldOff();
-  style->ItalicOff();
-  style->ShadowOff();
+  use_figure_text(style, font_size);
   vtkNew<vtkImageData> rendered;  // RGBA, text in its lower-left text_size pixels
   int text_size[2] = {0, 0};
   if (!renderer->RenderString(style, vtkStdString(text), rendered, text_size, kPixelsPerPoint)) {

@@ -67,12 +67,7 @@ std::vector<vtkSmartPointer<vtkProp>> overlay_legend(const std::vector<OverlayLi
     label->SetDisplayPosition(static_cast<int>(left_px + stroke_px + 0.6 * font_size),
                               static_cast<int>(y));
     vtkTextProperty* text = label->GetTextProperty();
-    use_figure_font(text);
-    text->SetFontSize(font_size);
-    text->SetColor(0.0, 0.0, 0.0);
-    text->BoldOff();
-    text->ItalicOff();
-    text->ShadowOff();
+    use_figure_text(text, font_size);
     text->SetVerticalJustificationToCentered();
     props.push_back(label);
     y -= row_px;
