@@ -1,15 +1,15 @@
 // The sphwall command: parses the command line and hands over to the commands.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <string>
 
 #include "app/fos_command.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
-#include "app/sweep_command.hpp"
 #include "app/study_command.hpp"
+#include "app/sweep_command.hpp"
 #include "core/thread_choice.hpp"
 #include "render/compare_command.hpp"
 #include "render/render_command.hpp"
@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "validate a scene and print it resolved");
   check_cmd->add_option("scene", check_scene, "scene file (TOML)")->required();
   check_cmd->add_option("--set", check_overrides, "override a scene value: --set key=value");
+  bool check_limit_equilibrium = false;
+  check_cmd->add_flag("--limit-equilibrium", check_limit_equilibrium,
+                      "print the walls' limit-equilibrium checks (JSON) instead of the scene");
 
   render::RenderOptions render;
   auto* render_cmd = app.add_subcommand(
@@ -130,7 +133,8 @@ int main(int argc, char** argv) {
 
   std::filesystem::path report_folder;
   auto* report_cmd = app.add_subcommand(
-      "report", "write report.html of a run, sweep, study or fos folder (rendering figures it lacks)");
+      "report",
+      "write report.html of a run, sweep, study or fos folder (rendering figures it lacks)");
   report_cmd->add_option("output", report_folder, "the run's, sweep's or search's output folder")
       ->required();
 
@@ -139,27 +143,30 @@ int main(int argc, char** argv) {
       "sweep", "run the variants of a sweep file, each a run folder, and write the sweep report");
   sweep_cmd->add_option("sweep", sweep.sweep_file, "sweep file (TOML)")->required();
   sweep_cmd->add_option("-o,--output", sweep.output, "sweep folder")->required();
-  add_batch_options(*sweep_cmd, {"variants run at a time (default 1)", "variant",
-                                 "the unfinished variants"},
+  add_batch_options(*sweep_cmd,
+                    {"variants run at a time (default 1)", "variant", "the unfinished variants"},
                     sweep.jobs, sweep.threads, sweep.emit, sweep.quiet);
 
   FosOptions fos;
   auto* fos_cmd = app.add_subcommand(
-      "fos", "factor of safety by strength reduction: trials of the scene with c/F and tan φ/F, "
-             "bracketing the F at which it fails");
+      "fos",
+      "factor of safety by strength reduction: trials of the scene with c/F and tan φ/F, "
+      "bracketing the F at which it fails");
   fos_cmd->add_option("scene", fos.scene, "scene file (TOML) with a [fos] table")->required();
   fos_cmd->add_option("-o,--output", fos.output, "search folder")->required();
   fos_cmd->add_option("--set", fos.overrides, "override a scene value in every trial");
-  fos_cmd->add_option("--range", fos.range, "the factors F_LO,F_HI of the first round (default "
-                                            "0.5,3.0)");
+  fos_cmd->add_option("--range", fos.range,
+                      "the factors F_LO,F_HI of the first round (default "
+                      "0.5,3.0)");
   fos_cmd->add_option("--tolerance", fos.tolerance,
                       "the bracket's width at which the search ends (default 0.02)");
   fos_cmd->add_option("--coarser", fos.coarser,
                       "once found, the same search at dx × K into DIR/coarser/, to show what "
                       "the factor's accuracy costs (default 2; 0: none)");
-  add_batch_options(*fos_cmd, {"trials run at a time, and per round (default 1)", "trial",
-                               "the next round's trials"},
-                    fos.jobs, fos.threads, fos.emit, fos.quiet);
+  add_batch_options(
+      *fos_cmd,
+      {"trials run at a time, and per round (default 1)", "trial", "the next round's trials"},
+      fos.jobs, fos.threads, fos.emit, fos.quiet);
 
   render::CompareOptions compare;
   auto* compare_cmd =
@@ -199,7 +206,7 @@ int main(int argc, char** argv) {
       const int reported = case_report_command(run.output, run.quiet);
       return code != kOk ? code : reported;
     }
-    if (*check_cmd) return check_command(check_scene, check_overrides);
+    if (*check_cmd) return check_command(check_scene, check_overrides, check_limit_equilibrium);
     if (*study_cmd) return study_command(study);
     if (*render_cmd) return render::render_command(render);
     if (*compare_cmd) return render::compare_command(compare);

@@ -1,31 +1,32 @@
 #include "app/run_command.hpp"
 
 #include <fmt/format.h>
-
-#include <cstdlib>
-#include <optional>
 #include <omp.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
-#include "model/catalogue.hpp"
-#include "run/output_folder.hpp"
 #include "app/progress.hpp"
+#include "app/stop_signal.hpp"
+#include "checks/design_checks.hpp"
+#include "checks/design_checks_json.hpp"
+#include "config/resolved_scene.hpp"
+#include "core/atomic_file.hpp"
+#include "core/thread_choice.hpp"
+#include "model/catalogue.hpp"
+#include "model/scene_loader.hpp"
+#include "run/output_folder.hpp"
 #include "run/run_checkpoint.hpp"
 #include "run/run_output.hpp"
 #include "run/run_summary.hpp"
-#include "app/stop_signal.hpp"
 #include "solver/numerical_failure.hpp"
-#include "solver/time_loop.hpp"
 #include "solver/simulation.hpp"
-#include "core/atomic_file.hpp"
-#include "core/thread_choice.hpp"
-#include "config/resolved_scene.hpp"
-#include "model/scene_loader.hpp"
+#include "solver/time_loop.hpp"
 
 namespace sphwall {
 
@@ -81,8 +82,9 @@ int simulate(RunSetup& s, TimeLoop& loop, RunOutput& output, const RunOptions& o
       if (const int signal = stop_requested()) {
         ScopedTimer timer(output_timer);
         write_checkpoint_now();
-        fmt::print(stderr, "\nstopped by signal {} at step {}, t = {:.6g} s; checkpoint written: "
-                           "continue with `sphwall run --resume {}`\n",
+        fmt::print(stderr,
+                   "\nstopped by signal {} at step {}, t = {:.6g} s; checkpoint written: "
+                   "continue with `sphwall run --resume {}`\n",
                    signal, loop.steps(), loop.time(), out.string());
         summary.set_interrupted(signal);
         return contract::signal_exit_code(signal);
@@ -110,7 +112,8 @@ int finish(TimeLoop& loop, RunOutput& output, RunSummary& summary, int code,
            std::chrono::steady_clock::time_point loop_start, const PhaseTimer& output_timer) {
   const auto now = std::chrono::steady_clock::now();
   summary.set_timing(loop, {output_timer}, std::chrono::duration<double>(now - loop_start).count(),
-                     std::chrono::duration<double>(now - wall_start).count(), omp_get_max_threads());
+                     std::chrono::duration<double>(now - wall_start).count(),
+                     omp_get_max_threads());
   summary.set_frames(output.frames());
   summary.set_health(output.health());
   summary.add_validation(loop, output.series());
@@ -133,8 +136,7 @@ ThreadChoice set_threads(const RunOptions& options) {
   const char* environment = std::getenv("OMP_NUM_THREADS");
   const std::optional<int> from_environment =
       environment != nullptr ? parse_thread_request(environment) : std::nullopt;
-  const int requested =
-      options.threads > 0 ? options.threads : from_environment.value_or(0);
+  const int requested = options.threads > 0 ? options.threads : from_environment.value_or(0);
   const double idle = requested > 0 ? -1.0 : measure_idle_cores(cores).value_or(-1.0);
   ThreadChoice choice = choose_threads(requested, cores, idle);
   if (options.threads == 0 && requested > 0) {
@@ -220,8 +222,9 @@ int resume_run(const RunOptions& options) {
     return refuse(resolved, "missing: the folder holds no run to resume");
   }
   if (!fs::is_regular_file(checkpoint, ec)) {
-    return refuse(checkpoint, "missing: the run wrote no checkpoint yet; start it again "
-                              "(sphwall run SCENE -o OUT --overwrite)");
+    return refuse(checkpoint,
+                  "missing: the run wrote no checkpoint yet; start it again "
+                  "(sphwall run SCENE -o OUT --overwrite)");
   }
   const Catalogue catalogue;
   const ParameterTable params = catalogue.parameters();
@@ -233,7 +236,8 @@ int resume_run(const RunOptions& options) {
         format_resolved_scene(load_scene(options.scene, options.overrides, params).resolved,
                               params) != format_resolved_scene(scene.resolved, params)) {
       return refuse(options.scene, "differs from the scene of the run being resumed (" +
-                                       resolved.string() + "); resume without a scene file, or "
+                                       resolved.string() +
+                                       "); resume without a scene file, or "
                                        "start a new run in another folder");
     }
     build(s, std::move(scene), catalogue, params, InitialState::FromCheckpoint);
@@ -248,8 +252,9 @@ int resume_run(const RunOptions& options) {
     const CheckpointData data = read_checkpoint(checkpoint);
     s.scene_source = data.text("scene/source");
     if (read_text(resolved) != s.resolved_text) {
-      throw CheckpointError("scene.resolved.toml beside it was edited; restore it or start a "
-                            "new run");
+      throw CheckpointError(
+          "scene.resolved.toml beside it was edited; restore it or start a "
+          "new run");
     }
     restore_run_checkpoint(data, s.resolved_text, s.sim->particles, *loop, output);
   } catch (const CheckpointError& e) {
@@ -273,13 +278,23 @@ int resume_run(const RunOptions& options) {
 }  // namespace
 
 int check_command(const std::filesystem::path& scene_file,
-                  const std::vector<std::string>& overrides) {
+                  const std::vector<std::string>& overrides, bool limit_equilibrium) {
   const Catalogue catalogue;
   const ParameterTable params = catalogue.parameters();
   try {
     const auto sim = make_simulation(load_scene(scene_file, overrides, params), catalogue);
     const ParticleSet& particles = sim->particles;
-    fmt::print("{}", format_resolved_scene(sim->scene.resolved, params));
+    if (limit_equilibrium) {
+      // The design checks of the scene as built, before any step (docs/method.md §19, §22–23):
+      // the same object summary.json carries, one per wall.
+      nlohmann::json walls = nlohmann::json::array();
+      for (const WallSpec& wall : sim->scene.walls) {
+        walls.push_back(to_json(design_checks(sim->scene, wall)));
+      }
+      fmt::print("{}\n", walls.dump(2));
+    } else {
+      fmt::print("{}", format_resolved_scene(sim->scene.resolved, params));
+    }
     fmt::print(stderr, "{}: valid; {} soil and {} boundary particles\n", scene_file.string(),
                particles.soil_count(), particles.boundary_count());
     return kOk;

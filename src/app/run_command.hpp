@@ -23,6 +23,9 @@ struct RunOptions {
 };
 
 int run_command(const RunOptions& options);
-int check_command(const std::filesystem::path& scene, const std::vector<std::string>& overrides);
+// Validates the scene; prints it resolved, or with `limit_equilibrium` the design checks of each
+// wall as JSON (a list, one object per wall, as summary.json's design_checks).
+int check_command(const std::filesystem::path& scene, const std::vector<std::string>& overrides,
+                  bool limit_equilibrium);
 
 }  // namespace sphwall

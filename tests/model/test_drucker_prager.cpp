@@ -94,18 +94,18 @@ TEST(DruckerPrager, ElasticInsideTheSurfaceMatchesLinearElastic) {
 }
 
 TEST(DruckerPrager, PlasticLoadingStaysOnTheSurface) {
-  // Pure-shear state on the surface, ψ = 30° (sinψ = ½), ε̇ = [[2e-2, 1e-2], [1e-2, −2e-2]],
-  // Δt = 1e-3, no spin. tr ε̇ = 0, s:ε̇ = 2 τ ε̇xy, so
-  //   λ̇ = (G/τ)(2τ·1e-2) / (27 α_φ K sinψ + G) = 6e4 / 13808650.38184338 = 4.345102406162181e-3.
-  // Plastic corrector −λ̇ [9K sinψ I + G s/τ]: normal −λ̇·2.25e7 = −97764.80413864908 Pa/s,
-  //   shear rate 2Gε̇xy − λ̇G = 6e4 − 13035.307… = 46964.692781513455 Pa/s;
+  // Pure-shear state on the surface, ψ = φ = 30° (associated: α_ψ = α_φ = 1/√39), ε̇ =
+  // [[2e-2, 1e-2], [1e-2, −2e-2]], Δt = 1e-3, no spin. tr ε̇ = 0, s:ε̇ = 2 τ ε̇xy, so
+  //   λ̇ = (G/τ)(2τ·1e-2) / (9 α_φ α_ψ K + G) = 6e4 / (45e6/39 + 3e6) = 0.014444444444444444.
+  // Plastic corrector −λ̇ [3K α_ψ I + G s/τ]: normal −λ̇·1.5e7/√39 = −34694.433324435546 Pa/s,
+  //   shear rate 2Gε̇xy − λ̇G = 6e4 − 43333.333… = 16666.666666666667 Pa/s;
   //   ė_xx = −ė_yy = 2e-2 gives ±2G·2e-2 = ±1.2e5 Pa/s on the normals (ė_zz = 0).
-  // Trial (Δt = 1e-3): mean −100097.76480413864, s_xx = −s_yy = 120, s_zz = 0,
-  //   s_xy = τ + 46.964… = 56405.91377768609; √J2 = √(120² + s_xy²) = 56406.041423731884.
-  // The linear part keeps f = 0: −α_φ I1 + k_c = 56405.91377768609 = s_xy, so the scaling
-  //   r = 56405.91377768609 / 56406.041423731884 = 0.9999977370146429 removes the second-order
-  //   drift: s_xx = 119.99972844175714, s_xy = 56405.786131929155.
-  // Plastic strain: Δt λ̇ + (1 − r)√J2/G = 4.345102406162181e-6 + 4.2548681931375386e-8.
+  // Trial (Δt = 1e-3): mean −100034.69443332444, s_xx = −s_yy = 120, s_zz = 0,
+  //   s_xy = τ + 16.666… = 56375.615751571244; √J2 = √(120² + s_xy²) = 56375.743466217878.
+  // The linear part keeps f = 0: −α_φ I1 + k_c = 56375.615751571244 = s_xy, so the scaling
+  //   r = 0.99999773458159872 removes the second-order drift: s_xx = 119.99972815…,
+  //   s_xy = 56375.488037213937.
+  // Plastic strain: Δt λ̇ + (1 − r)√J2/G = 1.4444444444444444e-5 + 4.2571548877990728e-8.
   const DruckerPrager m = soil(30.0);
   const Stress start = make_stress(-1e5, -1e5, -1e5, kTauOnSurface);
   ASSERT_LT(relative_yield(start, m), 1e-14);
@@ -114,30 +114,30 @@ TEST(DruckerPrager, PlasticLoadingStaysOnTheSurface) {
   const Stress out = m.update(start, make_rate(2e-2, -2e-2, 1e-2), 0.0, 1e-3, state);
 
   EXPECT_LT(relative_yield(out, m), 1e-9);
-  EXPECT_NEAR(out.plane(0, 0), -99977.76507569688, 1e-6);
-  EXPECT_NEAR(out.plane(1, 1), -100217.7645325804, 1e-6);
-  EXPECT_NEAR(out.zz, -100097.76480413864, 1e-6);
-  EXPECT_NEAR(out.plane(0, 1), 56405.786131929155, 1e-6);
-  EXPECT_NEAR(out.plane(1, 0), 56405.786131929155, 1e-6);
+  EXPECT_NEAR(out.plane(0, 0), -99914.694705174644, 1e-6);
+  EXPECT_NEAR(out.plane(1, 1), -100154.69416147423, 1e-6);
+  EXPECT_NEAR(out.zz, -100034.69443332444, 1e-6);
+  EXPECT_NEAR(out.plane(0, 1), 56375.488037213937, 1e-6);
+  EXPECT_NEAR(out.plane(1, 0), 56375.488037213937, 1e-6);
   const double increment = state.plastic_strain - 1e-3;
   EXPECT_GT(increment, 0.0);
-  EXPECT_NEAR(increment, 4.345102406162181e-6 + 4.2548681931375386e-8, 1e-15);
+  EXPECT_NEAR(increment, 1.4444444444444444e-5 + 4.2571548877990728e-8, 1e-15);
 }
 
 TEST(DruckerPrager, RadialPlasticLoadingNeedsNoReturn) {
   // Same state, pure shear ε̇xy = 1e-2 (parallel to s), ψ = 30°: the linear consistency is exact,
-  // σxy ← τ + 1e-3·46964.692781513455, normals ← −1e5 − 1e-3·97764.80413864908 (see above), and
-  // the plastic strain grows by exactly Δt λ̇ = 4.345102406162181e-6 (no scaling needed).
+  // σxy ← τ + 1e-3·16666.666666666667, normals ← −1e5 − 1e-3·34694.433324435546 (see above), and
+  // the plastic strain grows by exactly Δt λ̇ = 1.4444444444444444e-5 (no scaling needed).
   const DruckerPrager m = soil(30.0);
   const Stress start = make_stress(-1e5, -1e5, -1e5, kTauOnSurface);
   MaterialState state;
   const Stress out = m.update(start, make_rate(0.0, 0.0, 1e-2), 0.0, 1e-3, state);
   EXPECT_LT(relative_yield(out, m), 1e-12);
-  EXPECT_NEAR(out.plane(0, 1), 56405.91377768609, 1e-6);
-  EXPECT_NEAR(out.plane(0, 0), -100097.76480413864, 1e-6);
-  EXPECT_NEAR(out.plane(1, 1), -100097.76480413864, 1e-6);
-  EXPECT_NEAR(out.zz, -100097.76480413864, 1e-6);
-  EXPECT_NEAR(state.plastic_strain, 4.345102406162181e-6, 1e-15);
+  EXPECT_NEAR(out.plane(0, 1), 56375.615751571244, 1e-6);
+  EXPECT_NEAR(out.plane(0, 0), -100034.69443332444, 1e-6);
+  EXPECT_NEAR(out.plane(1, 1), -100034.69443332444, 1e-6);
+  EXPECT_NEAR(out.zz, -100034.69443332444, 1e-6);
+  EXPECT_NEAR(state.plastic_strain, 1.4444444444444444e-5, 1e-15);
 }
 
 TEST(DruckerPrager, TensionBeyondTheApexCracksToTheApex) {
@@ -207,17 +207,56 @@ TEST(DruckerPrager, OnSurfaceToleranceIsRelative) {
   // Loading shear ε̇xy = 1e-2 from just inside the surface, with a step Δt = 1e-9 so short that
   // the elastic trial (+6e4·1e-9 = 6e-5 Pa on σxy) cannot reach the surface by itself.
   // s_xy = τ(1 − 1e-12) (f ≈ −5.6e-8 Pa) is within round-off of f = 0 and yields:
-  //   plastic strain Δt λ̇ = 1e-9 · 4.345102406162181e-3.
+  //   plastic strain Δt λ̇ = 1e-9 · 1.4444444444444444e-2 (λ̇ of the test above).
   // s_xy = τ(1 − 1e-6) (f ≈ −0.056 Pa, beyond the 1e-8 relative tolerance of
   //   1e-8·(k_c + 3e5 α_φ + τ) ≈ 1.1e-3 Pa) is elastic: no plastic strain.
   const DruckerPrager m = soil(30.0);
   const Mat2 rate = make_rate(0.0, 0.0, 1e-2);
   MaterialState touching;
   m.update(make_stress(-1e5, -1e5, -1e5, kTauOnSurface * (1.0 - 1e-12)), rate, 0.0, 1e-9, touching);
-  EXPECT_NEAR(touching.plastic_strain, 4.345102406162181e-12, 1e-20);
+  EXPECT_NEAR(touching.plastic_strain, 1.4444444444444444e-11, 1e-20);
   MaterialState inside;
   m.update(make_stress(-1e5, -1e5, -1e5, kTauOnSurface * (1.0 - 1e-6)), rate, 0.0, 1e-9, inside);
   EXPECT_EQ(inside.plastic_strain, 0.0);
+}
+
+// Dilatancy of the plastic potential g = √J2 + α_ψ I1 with α_ψ = tan ψ/√(9 + 12 tan²ψ)
+// (docs/method.md §8). A material point is sheared (ε̇xy = γ̇/2, ε̇xx = 0, plane strain) under a
+// constant normal stress σyy = −100 kPa, ε̇yy free, as in a direct simple shear test. In steady
+// plastic flow the stress no longer changes, so ε̇ is all plastic and ε̇yy/γ̇ = tan ψ: the
+// dilation of Mohr–Coulomb's plane-strain flow with dilatancy angle ψ (Davis 1968; Vermeer & de
+// Borst 1984, sin ψ = ε̇v/(ε̇1 − ε̇3)). Bui 2008's g = √J2 + 3 sinψ I1 gives no steady state
+// above sin ψ = 1/√108 (ψ ≈ 5.5°): the soil keeps dilating faster than it shears.
+double steady_dilation_ratio(const DruckerPrager& m) {
+  const double gamma_rate = 1e-2, dt = 1e-3, sigma_yy = -1e5;
+  Stress stress = make_stress(-1e5, sigma_yy, -1e5, 0.0);
+  MaterialState state;
+  double eyy = 0.0;
+  // γ = 1: s_zz approaches s_xx (ε̇zz = ε̇xx = 0) only as fast as the plastic shear strain grows;
+  // at γ = 0.2 the ratio of ψ = 30° is still 3 % short, at γ = 0.8 within 1e-6.
+  for (int step = 0; step < 100000; ++step) {
+    // σyy after the step is affine in ε̇yy within one step: solve for σyy = −100 kPa by a secant.
+    auto sigma_yy_after = [&](double e) {
+      MaterialState trial = state;
+      return m.update(stress, make_rate(0.0, e, 0.5 * gamma_rate), 0.0, dt, trial).plane(1, 1);
+    };
+    for (int k = 0; k < 3; ++k) {
+      const double f0 = sigma_yy_after(eyy) - sigma_yy;
+      const double f1 = sigma_yy_after(eyy + 1e-6) - sigma_yy;
+      if (f1 == f0) break;
+      eyy -= f0 * 1e-6 / (f1 - f0);
+    }
+    stress = m.update(stress, make_rate(0.0, eyy, 0.5 * gamma_rate), 0.0, dt, state);
+  }
+  EXPECT_NEAR(stress.plane(1, 1), sigma_yy, 1e-6 * 1e5);
+  return eyy / gamma_rate;
+}
+
+TEST(DruckerPrager, ShearUnderConstantNormalStressDilatesAtTanPsi) {
+  for (const double psi_deg : {0.0, 5.0, 13.95, 30.0}) {
+    SCOPED_TRACE(psi_deg);
+    EXPECT_NEAR(steady_dilation_ratio(soil(psi_deg)), std::tan(psi_deg * kDegree), 1e-6);
+  }
 }
 
 // Strength reduction (docs/method.md §24) with F = 2 on φ = 30°, c = 10 kPa: tan φ_F = (1/√3)/2

@@ -54,7 +54,7 @@ DruckerPrager::DruckerPrager(double density, ElasticModuli moduli, double fricti
       dilatancy_angle_(dilatancy_angle_rad),
       alpha_phi_(std::tan(friction_angle_rad) / plane_strain_denominator(friction_angle_rad)),
       k_c_(3.0 * cohesion_pa / plane_strain_denominator(friction_angle_rad)),
-      sin_dilatancy_(std::sin(dilatancy_angle_rad)) {}
+      alpha_psi_(std::tan(dilatancy_angle_rad) / plane_strain_denominator(dilatancy_angle_rad)) {}
 
 bool DruckerPrager::reduce_strength(double factor) {
   // F = 1 computes nothing: the scene's constants stay bit for bit those of the constructor.
@@ -63,7 +63,7 @@ bool DruckerPrager::reduce_strength(double factor) {
   const double psi = std::min(dilatancy_angle_, phi);
   alpha_phi_ = std::tan(phi) / plane_strain_denominator(phi);
   k_c_ = 3.0 * (cohesion_ / factor) / plane_strain_denominator(phi);
-  sin_dilatancy_ = std::sin(psi);
+  alpha_psi_ = std::tan(psi) / plane_strain_denominator(psi);
   return true;
 }
 
@@ -79,9 +79,9 @@ double DruckerPrager::plastic_multiplier_rate(double i1, double root_j2, double 
   if (f < -tolerance) return 0.0;
   const double G = shear_;
   const double K = bulk_;
-  // λ̇ = (3 α_φ K tr(ε̇) + (G/√J2) s:ε̇) / (27 α_φ K sinψ + G)   (docs/method.md §8, Bui 2008)
+  // λ̇ = (3 α_φ K tr(ε̇) + (G/√J2) s:ε̇) / (9 α_φ α_ψ K + G)   (docs/method.md §8)
   const double rate = (3.0 * alpha_phi_ * K * volumetric_rate + (G / root_j2) * s_dot_rate) /
-                      (27.0 * alpha_phi_ * K * sin_dilatancy_ + G);
+                      (9.0 * alpha_phi_ * alpha_psi_ * K + G);
   return std::max(rate, 0.0);  // unloading (λ̇ ≤ 0) is elastic
 }
 
@@ -95,7 +95,7 @@ Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, doub
   // Elastic part: Jaumann rotation + 2G ė + K tr(ε̇) I.
   StressComponents rate = elastic_stress_rate(sigma, strain_rate, spin, G, K);
 
-  // Plastic corrector −λ̇ [9K sinψ I + (G/√J2) s] (docs/method.md §8). I is the 3D identity, so the
+  // Plastic corrector −λ̇ [3K α_ψ I + (G/√J2) s] (docs/method.md §8). I is the 3D identity, so the
   // correction acts on σzz as well. s:ε̇ runs over the in-plane block only (ε̇zz = 0).
   const StressComponents s = deviator_of(sigma);
   const double root_j2 = root_j2_of(s);
@@ -104,7 +104,7 @@ Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, doub
       plastic_multiplier_rate(sigma.trace(), root_j2, s_dot_rate, volumetric);
   if (multiplier_rate > 0.0) {
     const double flow_scale = G / root_j2;
-    const double volumetric_flow = 9.0 * K * sin_dilatancy_;
+    const double volumetric_flow = 3.0 * K * alpha_psi_;
     rate.xx -= multiplier_rate * (volumetric_flow + flow_scale * s.xx);
     rate.yy -= multiplier_rate * (volumetric_flow + flow_scale * s.yy);
     rate.xy -= multiplier_rate * flow_scale * s.xy;
@@ -120,7 +120,8 @@ Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, doub
 StressComponents DruckerPrager::return_to_yield_surface(StressComponents c,
                                                         MaterialState& state) const {
   // (1) Tension cracking (Bui 2008, docs/method.md §8): beyond the apex, −α_φ I1 + k_c < 0, shift
-  // the normal stresses by ⅓ (I1 − k_c/α_φ) so that I1 = k_c/α_φ. The apex is at infinity for φ = 0.
+  // the normal stresses by ⅓ (I1 − k_c/α_φ) so that I1 = k_c/α_φ. The apex is at infinity for φ =
+  // 0.
   if (alpha_phi_ > 0.0 && -alpha_phi_ * c.trace() + k_c_ < 0.0) {
     const double shift = (c.trace() - k_c_ / alpha_phi_) / 3.0;
     c.xx -= shift;
@@ -129,8 +130,9 @@ StressComponents DruckerPrager::return_to_yield_surface(StressComponents c,
   }
 
   // (2) Stress scaling (Bui 2008, docs/method.md §8): if √J2 exceeds the surface radius
-  // −α_φ I1 + k_c, scale the deviator s ← r s, r = (−α_φ I1 + k_c)/√J2, keeping the mean stress. After cracking
-  // the radius is zero (up to round-off, hence the clamp r ≥ 0), so the deviator vanishes.
+  // −α_φ I1 + k_c, scale the deviator s ← r s, r = (−α_φ I1 + k_c)/√J2, keeping the mean stress.
+  // After cracking the radius is zero (up to round-off, hence the clamp r ≥ 0), so the deviator
+  // vanishes.
   const StressComponents s = deviator_of(c);
   const double root_j2 = root_j2_of(s);
   const double radius = -alpha_phi_ * c.trace() + k_c_;
@@ -170,9 +172,11 @@ std::unique_ptr<Material> build(const MaterialSpec& spec) {
 
 MaterialComponent drucker_prager_material() {
   return {.model = "drucker_prager",
-          .meaning = "elastic–perfectly-plastic Drucker–Prager soil, non-associated flow "
-                     "(docs/method.md §8)",
-          .declare = declare, .build = build};
+          .meaning =
+              "elastic–perfectly-plastic Drucker–Prager soil, non-associated flow "
+              "(docs/method.md §8)",
+          .declare = declare,
+          .build = build};
 }
 
 }  // namespace sphwall

@@ -23,6 +23,9 @@ class DruckerPrager final : public Material {
   // α_φ = tan φ / √(9 + 12 tan²φ),  k_c = 3c / √(9 + 12 tan²φ).
   double alpha_phi() const { return alpha_phi_; }
   double k_c() const { return k_c_; }
+  // The plastic potential's α_ψ = tan ψ / √(9 + 12 tan²ψ), the same plane-strain match for the
+  // dilatancy angle (docs/method.md §8), so that the dilation rate in plane-strain flow is ψ's.
+  double alpha_psi() const { return alpha_psi_; }
 
  private:
   // λ̇ of docs/method.md §8 if the stress (I1, √J2) is on the yield surface and loading, else 0;
@@ -40,7 +43,7 @@ class DruckerPrager final : public Material {
   double friction_angle_, cohesion_, dilatancy_angle_;
   double alpha_phi_;
   double k_c_;
-  double sin_dilatancy_;
+  double alpha_psi_;
 };
 
 // Yield function f = √J2 + α_φ I1 − k_c (docs/method.md §8); f < 0 inside the elastic domain.
