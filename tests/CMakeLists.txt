@@ -39,6 +39,7 @@ add_executable(unit_tests
   checks/test_trial_wedge.cpp
   checks/test_slope_stability.cpp
   checks/test_design_checks.cpp
+  checks/test_paper_regime.cpp
   checks/test_wall_stability.cpp
   checks/test_critical_gravity.cpp
   studies/test_fos_search.cpp

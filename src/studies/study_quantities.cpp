@@ -16,9 +16,9 @@ std::vector<Quantity> study_quantities(const nlohmann::json& s) {
   const std::string kind = v.value(validation::kKind, "");
   if (kind == validation::kGeostaticColumn) {
     // Relative errors against σyy = −ρ0 g (H0 − y0) and σxx/σyy = ν/(1 − ν): exactly 0.
-    for (const char* key : {validation::kSigmaYyL2RelativeError,
-                            validation::kSigmaYyMaxRelativeError,
-                            validation::kLateralRatioRelativeError}) {
+    for (const char* key :
+         {validation::kSigmaYyL2RelativeError, validation::kSigmaYyMaxRelativeError,
+          validation::kLateralRatioRelativeError}) {
       if (auto x = number(v, key)) q.push_back({key, *x, 0.0});
     }
   } else if (kind == validation::kColumnCollapse) {
@@ -34,6 +34,20 @@ std::vector<Quantity> study_quantities(const nlohmann::json& s) {
     }
     if (auto x = number(s[keys::kWall], keys::wall::kMaxAbsTilt)) {
       q.push_back({std::string("wall_") + keys::wall::kMaxAbsTilt, *x, std::nullopt});
+    }
+    if (auto x = number(s[keys::kWall], keys::wall::kFinalTilt)) {
+      q.push_back({std::string("wall_") + keys::wall::kFinalTilt, *x, std::nullopt});
+    }
+  }
+  // The g at which the run showed each onset (run/simulated_onsets), "onset_" + its name + "_g";
+  // none when the run never showed it.
+  if (s.contains(keys::kSimulatedOnsets)) {
+    namespace onsets = keys::onsets;
+    for (const char* onset : {onsets::kWallSliding, onsets::kWallTilting, onsets::kSlopeFailure}) {
+      if (auto x =
+              number(s[keys::kSimulatedOnsets].value(onset, nlohmann::json()), onsets::kGravityG)) {
+        q.push_back({std::string("onset_") + onset + "_g", *x, std::nullopt});
+      }
     }
   }
   return q;

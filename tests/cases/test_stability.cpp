@@ -65,7 +65,7 @@ double potential_energy_released(const std::filesystem::path& out, double g_max)
 // is under 1 % of it). Measured: peak 1.74e5 J/m against 4.41e6 J/m released (3.9 %); the
 // bound this replaces, the whole soil falling 14 m at 3 g (7.9e7 J/m), was 455 times the peak.
 TEST(Stability, CohesiveSlopeUnderTheThreeGRamp) {
-  const auto s = run_healthy("paper/ramp_3g.toml", "ramp_3g", "--set sph.dx=0.5");
+  const auto s = run_healthy("slope_failure/ramp_3g.toml", "ramp_3g", "--set sph.dx=0.5");
   EXPECT_TRUE(has_effect(s, "artificial_stress"));
   const double peak = s["health"]["peak_kinetic_energy"];
   const double released = potential_energy_released(
@@ -79,7 +79,7 @@ TEST(Stability, CohesiveSlopeUnderTheThreeGRamp) {
 // μ = 0.1: the 3 g slope pushes the wall metres along its base (design checks say it must
 // slide: F_s < 1) without overturning, and it comes to rest in equilibrium.
 TEST(Stability, LowFrictionWallSlidesAndComesToRest) {
-  const auto s = run_healthy("paper/ramp_3g_mu010.toml", "ramp_3g_mu010", "--set sph.dx=0.5");
+  const auto s = run_healthy("slope_failure/ramp_3g_mu010.toml", "ramp_3g_mu010", "--set sph.dx=0.5");
   const auto& wall = s[keys::kWall];
   EXPECT_GT(wall[keys::wall::kFinalDisplacementX].get<double>(), 1.0);
   EXPECT_LT(std::abs(wall[keys::wall::kMaxAbsTilt].get<double>()), 5.0);

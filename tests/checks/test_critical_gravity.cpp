@@ -38,7 +38,7 @@ TEST(CriticalGravity, NoneWhenTheFactorNeverCrossesOne) {
 }
 
 TEST(CriticalGravity, TimesTheScheduleReachesIt) {
-  // 1 g until 1 s, up to 3 g at 3 s (cases/paper/ramp_3g.toml): 2 g at 2 s; 1 g from the start;
+  // 1 g until 1 s, up to 3 g at 3 s (cases/slope_failure/ramp_3g.toml): 2 g at 2 s; 1 g from the start;
   // 3.5 g never; a schedule that rises, falls and rises again reaches 2 g twice.
   const GravitySchedule ramp{9.81, {{0.0, 1.0}, {1.0, 1.0}, {3.0, 3.0}}};
   ASSERT_EQ(times_reaching(ramp, 2.0 * 9.81, 6.0).size(), 1u);

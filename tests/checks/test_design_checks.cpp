@@ -1,5 +1,5 @@
 // The design checks of whole scenes (checks/design_checks), read from the scene alone: the
-// earth-pressure verification case against Rankine, the default case's checks at 1 g and 3 g
+// earth-pressure verification case against Rankine, the slope-failure case's checks at 1 g and 3 g
 // with their critical gravities in summary.json, and the checks that refuse.
 #include <gtest/gtest.h>
 
@@ -66,12 +66,12 @@ TEST(DesignChecks, EarthPressureCaseIsRankine) {
   EXPECT_FALSE(critical[key::critical::kSlope].contains(key::kGravity));
 }
 
-// cases/paper/ramp_3g.toml: a 10 m, 70° face rising 2 m behind a 4 m wall, clay c = 23.93 kPa,
+// cases/slope_failure/ramp_3g.toml: a 10 m, 70° face rising 2 m behind a 4 m wall, clay c = 23.93 kPa,
 // φ = 35°, ρ = 1330 kg/m³; gravity 1 g to 1 s, then up to 3 g at 3 s. Its summary.json from the
 // scene, without running it.
-TEST(DesignChecks, DefaultCaseChecksAtOneAndThreeGInTheSummary) {
+TEST(DesignChecks, SlopeFailureCaseChecksAtOneAndThreeGInTheSummary) {
   const Catalogue catalogue;
-  const auto sim = make_simulation(scene_of("cases/paper/ramp_3g.toml"), catalogue);
+  const auto sim = make_simulation(scene_of("cases/slope_failure/ramp_3g.toml"), catalogue);
   std::vector<SeriesColumn> columns{{contract::column::kTime, "s"}};
   for (const auto& name : contract::wall_columns(0).in_order()) columns.push_back({name, "-"});
   TimeSeries series(columns);

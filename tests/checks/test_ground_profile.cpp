@@ -14,8 +14,8 @@ void expect_points(const GroundLine& line, const std::vector<Vec2>& expected) {
   }
 }
 
-TEST(GroundProfile, DefaultCaseSlopeBehindItsWall) {
-  // cases/paper/ramp_3g.toml's soil: back → heel → up the wall's back → bench → face → crest.
+TEST(GroundProfile, SlopeFailureCaseSlopeBehindItsWall) {
+  // cases/slope_failure/ramp_3g.toml's soil: back → heel → up the wall's back → bench → face → crest.
   const std::vector<Vec2> slope{{0.0, 0.0},  {12.8, 0.0},    {15.05, 4.0},
                                 {10.8, 4.0}, {7.1603, 14.0}, {0.0, 14.0}};
   const ProfileOrGap p = soil_envelope({slope}, 0.0, 15.05);

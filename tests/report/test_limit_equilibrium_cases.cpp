@@ -1,4 +1,4 @@
-// The default case's report (cases/paper/ramp_3g.toml): its limit-equilibrium section and
+// The slope-failure case's report (cases/slope_failure/ramp_3g.toml): its limit-equilibrium section and
 // outcome from the run's own summary, every number cell checked against summary.json.
 //
 // Coarse and short: dx = 0.5 m (578 soil particles) and the run ended at t = 3 s, where the
@@ -26,9 +26,9 @@ namespace keys = contract::summary;
 namespace d = keys::design;
 namespace fs = std::filesystem;
 
-TEST(LimitEquilibriumCases, DefaultCaseReportHasTheChecksAndOnsetsOfItsSummary) {
+TEST(LimitEquilibriumCases, SlopeFailureCaseReportHasTheChecksAndOnsetsOfItsSummary) {
   const fs::path folder = testing::scratch_dir("report/ramp_3g_coarse");
-  const fs::path scene = testing::source_dir() / "cases" / "paper" / "ramp_3g.toml";
+  const fs::path scene = testing::source_dir() / "cases" / "slope_failure" / "ramp_3g.toml";
   const auto run = testing::run_sphwall("run " + scene.string() + " -o " + folder.string() +
                                         " --quiet --report --set sph.dx=0.5 --set time.end=3.0"
                                         " --set time.output_interval=0.5");
