@@ -256,6 +256,17 @@ inline constexpr char kMaxAbsTilt[] = "max_abs_tilt_deg";
 inline constexpr char kSlid[] = "slid";
 inline constexpr char kTilted[] = "tilted";
 }  // namespace simulated
+// The run's horizontal thrust on the wall against the trial wedge's active one, along the
+// schedule (run/thrust_along_run): a list, one entry per g of the checks' curve that the run
+// reached after the gauge zero.
+inline constexpr char kThrustAlongRun[] = "thrust_along_run";
+namespace thrust_along_run {
+inline constexpr char kTime[] = "time_s";  // when g(t) first reached the entry's g
+inline constexpr char kRunThrust[] = "run_horizontal_thrust_N_per_m";  // mean over the window
+inline constexpr char kWedgeThrust[] = "wedge_horizontal_thrust_N_per_m";
+inline constexpr char kRatio[] = "ratio";  // run / wedge; "inf" when the wedge gives none
+inline constexpr char kWindow[] = "window_s";  // the averaging window after each time
+}  // namespace thrust_along_run
 }  // namespace design
 
 // When the run showed each failure the checks predict, and at what g (run/simulated_onsets).

@@ -10,6 +10,8 @@
 #include "report/limit_equilibrium_text.hpp"
 #include "report/number_cell.hpp"
 #include "report/summary_rows.hpp"
+#include "report/thrust_along_run_section.hpp"
+#include "report/value_cells.hpp"
 
 namespace sphwall::report {
 
@@ -21,23 +23,6 @@ namespace {
 
 const std::string kDesign = keys::kDesignChecks;
 std::string at(const std::string& key) { return keys::path(kDesign, key); }
-
-// One cell of a row of cells: a number with its key, or words.
-// Each names the table column it stands in (data-column).
-mstch::map number_entry(double value, const std::string& key, const std::string& column,
-                        double scale = 1.0) {
-  return mstch::map{{"cell", in_column(number_cell(value, summary_key(key), scale), column)}};
-}
-mstch::map text_entry(const std::string& text, const std::string& column) {
-  return mstch::map{{"cell", false}, {"text", text}, {"column", column}};
-}
-
-// A factor or pressure cell: the number, "∞" for the summary's "inf", "—" when absent.
-mstch::map value_entry(const nlohmann::json& summary, const std::string& key,
-                       const std::string& column, double scale = 1.0) {
-  if (const auto v = number_at(summary, key)) return number_entry(*v, key, column, scale);
-  return text_entry(text_at(summary, key) == "inf" ? "∞" : "—", column);
-}
 
 std::string yes_no(const nlohmann::json& summary, const std::string& key) {
   const nlohmann::json* f = find_path(summary, key);
@@ -75,11 +60,12 @@ mstch::array design_checks_rows(const nlohmann::json& summary) {
   }
   if (const auto f = factor_value(*find_path(summary, kDesign), design::kSlopeFactor)) {
     const bool stands = *f >= 1.0;
-    rows.push_back(mstch::map{{"label", std::string("Slope F_slope")},
-                              {"cells", mstch::array{value_entry(summary, at(design::kSlopeFactor), "value"),
-                                                     text_entry("none set: fails below 1", "limit")}},
-                              {"verdict", std::string(stands ? "stands" : "fails")},
-                              {"verdict_class", std::string(stands ? "pass" : "fail")}});
+    rows.push_back(
+        mstch::map{{"label", std::string("Slope F_slope")},
+                   {"cells", mstch::array{value_entry(summary, at(design::kSlopeFactor), "value"),
+                                          text_entry("none set: fails below 1", "limit")}},
+                   {"verdict", std::string(stands ? "stands" : "fails")},
+                   {"verdict_class", std::string(stands ? "pass" : "fail")}});
   }
   return rows;
 }
@@ -165,17 +151,17 @@ mstch::array level_rows(const nlohmann::json& summary) {
   if (levels == nullptr || !levels->is_array()) return rows;
   for (std::size_t i = 0; i < levels->size(); ++i) {
     const std::string level = fmt::format("{}.{}.", at(design::kLevels), i);
-    mstch::array cells{value_entry(summary, level + design::kGravityOverG, "g"),
-                       value_entry(summary, level + design::kGravity, "gravity"),
-                       value_entry(summary, level + design::kActiveForce, "active_force", 1e-3),
-                       value_entry(summary, level + design::kTensionCrackDepth, "crack"),
-                       value_entry(summary, level + design::kSlipAngle, "slip_angle"),
-                       value_entry(summary, level + design::kSlidingFactor, "sliding"),
-                       value_entry(summary, level + design::kOverturningFactor, "overturning"),
-                       value_entry(summary, level + design::kSlopeFactor, "slope"),
-                       text_entry(yes_no(summary, level + design::kMiddleThirdPass),
-                                  "middle_third"),
-                       value_entry(summary, level + design::kToePressure, "toe_pressure", 1e-3)};
+    mstch::array cells{
+        value_entry(summary, level + design::kGravityOverG, "g"),
+        value_entry(summary, level + design::kGravity, "gravity"),
+        value_entry(summary, level + design::kActiveForce, "active_force", 1e-3),
+        value_entry(summary, level + design::kTensionCrackDepth, "crack"),
+        value_entry(summary, level + design::kSlipAngle, "slip_angle"),
+        value_entry(summary, level + design::kSlidingFactor, "sliding"),
+        value_entry(summary, level + design::kOverturningFactor, "overturning"),
+        value_entry(summary, level + design::kSlopeFactor, "slope"),
+        text_entry(yes_no(summary, level + design::kMiddleThirdPass), "middle_third"),
+        value_entry(summary, level + design::kToePressure, "toe_pressure", 1e-3)};
     rows.push_back(mstch::map{{"cells", cells}});
   }
   return rows;
@@ -206,9 +192,9 @@ mstch::array critical_rows(const nlohmann::json& summary) {
       cells.push_back(reached ? value_entry(summary, times_key + ".0", "critical_time")
                               : text_entry("not reached in the run", "critical_time"));
     } else {
-      cells.push_back(text_entry(
-          "none: " + text_at(summary, keys::path(critical, design::critical::kNote)),
-          "critical_g"));
+      cells.push_back(
+          text_entry("none: " + text_at(summary, keys::path(critical, design::critical::kNote)),
+                     "critical_g"));
       cells.push_back(text_entry("—", "critical_gravity"));
       cells.push_back(text_entry("—", "critical_time"));
     }
@@ -217,10 +203,10 @@ mstch::array critical_rows(const nlohmann::json& summary) {
     if (onset_g) {
       cells.push_back(number_entry(*onset_g, keys::path(onset, on::kGravityG), "onset_g"));
       cells.push_back(value_entry(summary, keys::path(onset, on::kTime), "onset_time"));
-      cells.push_back(over_g && *over_g > 0.0
-                          ? number_entry(*onset_g, keys::path(onset, on::kGravityG), "ratio",
-                                         1.0 / *over_g)
-                          : text_entry("—", "ratio"));
+      cells.push_back(
+          over_g && *over_g > 0.0
+              ? number_entry(*onset_g, keys::path(onset, on::kGravityG), "ratio", 1.0 / *over_g)
+              : text_entry("—", "ratio"));
     } else {
       const bool in_summary = find_path(summary, keys::kSimulatedOnsets) != nullptr;
       cells.push_back(text_entry(in_summary ? "not in the run" : "—", "onset_g"));
@@ -374,6 +360,7 @@ mstch::node limit_equilibrium_section(const nlohmann::json& summary, const fs::p
       {"simulated", simulated_rows(summary)},
       {"against_simulation", thrust_against_simulation(summary)},
       {"levels", level_rows(summary)},
+      {"thrust_along_run", thrust_along_run_section(summary)},
       {"critical", critical_rows(summary)},
       {"criteria", onset_criteria(summary)},
       {"slope", slope_tables(summary)},

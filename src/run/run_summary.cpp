@@ -1,5 +1,7 @@
 #include "run/run_summary.hpp"
 
+#include <fmt/format.h>
+
 #include <ctime>
 
 #include "checks/column_collapse.hpp"
@@ -10,13 +12,12 @@
 #include "contract/run_folder.hpp"
 #include "model/bodies/rigid_wall.hpp"
 #include "model/effects/gravity.hpp"
-#include "run/wall_contact_history.hpp"
+#include "model/effects/strength_reduction.hpp"
 #include "run/simulated_onsets.hpp"
 #include "run/strength_reduction_outcome.hpp"
-#include "model/effects/strength_reduction.hpp"
+#include "run/thrust_along_run.hpp"
+#include "run/wall_contact_history.hpp"
 #include "version.hpp"
-
-#include <fmt/format.h>
 
 namespace sphwall {
 
@@ -120,9 +121,8 @@ void RunSummary::set_resumed(std::size_t step, double time) {
 
 void RunSummary::set_thread_choice(const ThreadChoice& choice) {
   namespace tc = summary::thread_choice;
-  nlohmann::json c = {{tc::kAutomatic, choice.automatic},
-                      {tc::kCores, choice.cores},
-                      {tc::kReason, choice.reason}};
+  nlohmann::json c = {
+      {tc::kAutomatic, choice.automatic}, {tc::kCores, choice.cores}, {tc::kReason, choice.reason}};
   if (choice.idle_cores >= 0.0) c[tc::kIdleCores] = choice.idle_cores;
   json_[summary::kThreadChoice] = c;
 }
@@ -209,7 +209,12 @@ void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
     if (wall->index() == 0) {
       namespace design = summary::design;
       nlohmann::json& checks = json_[summary::kDesignChecks];
-      checks = to_json(design_checks(scene_, wall->spec()));
+      const DesignChecks scene_checks = design_checks(scene_, wall->spec());
+      checks = to_json(scene_checks);
+      if (scene_checks.computed()) {
+        checks[design::kThrustAlongRun] =
+            thrust_along_run(scene_checks, series, wall->index(), wall->spec().zero_time);
+      }
       checks[design::kSimulated] = {{design::simulated::kMaxAbsDisplacementX, max_dx},
                                     {design::simulated::kMaxAbsTilt, max_tilt},
                                     {design::simulated::kSlid, contract::wall_slid(max_dx)},
@@ -244,16 +249,16 @@ void RunSummary::add_onsets(const TimeSeries& series) {
   }
   const double height = high - low + scene_.dx;  // the particles' spacing at both ends
   if (mass > 0.0) {
-    out[k::kSlopeFailure] = to_json(
-        slope_failure_onset(t, g, series.column(contract::column::kKineticEnergy), mass, height,
-                            from),
-        one_g);
+    out[k::kSlopeFailure] =
+        to_json(slope_failure_onset(t, g, series.column(contract::column::kKineticEnergy), mass,
+                                    height, from),
+                one_g);
   }
   out[k::kCriteria] = {
       {k::kWallSliding, fmt::format("|displacement| reaches {:g} mm, from t = {:g} s",
                                     1e3 * contract::kSlidDisplacementM, from)},
-      {k::kWallTilting, fmt::format("|tilt| exceeds {:g} deg, from t = {:g} s",
-                                    contract::kTiltedDeg, from)},
+      {k::kWallTilting,
+       fmt::format("|tilt| exceeds {:g} deg, from t = {:g} s", contract::kTiltedDeg, from)},
       {k::kSlopeFailure,
        fmt::format("kinetic energy of the soil exceeds {:g} of M g(t) H, M = {:.4g} kg/m, "
                    "H = {:.4g} m, from t = {:g} s",
