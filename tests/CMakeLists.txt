@@ -22,6 +22,7 @@ add_executable(unit_tests
   model/test_momentum_balance.cpp
   model/test_pair_pass.cpp
   model/test_region_velocity.cpp
+  model/test_lattice_perturbation.cpp
   model/test_penetration_check.cpp
   model/test_rigid_wall.cpp
   model/test_rigid_wall_effect.cpp

@@ -7,6 +7,7 @@
 
 #include "core/geometry.hpp"
 #include "model/bodies/wall_geometry.hpp"
+#include "model/lattice_perturbation.hpp"
 
 namespace sphwall {
 
@@ -27,6 +28,16 @@ bool too_close_to_a_surface(const Scene& scene, const Vec2& x) {
 
 }  // namespace
 
+void declare_particle_builder_parameters(std::vector<ParamSpec>& out) {
+  Declarations d(out, "sph");
+  d.real("position_perturbation", "-", "0.0", {0.0, 0.1, false, true},
+         "each soil particle starts moved by a pseudo-random offset uniform in [-a, a] dx per "
+         "coordinate (a relative to dx; 0: on the lattice, bit for bit)");
+  range(d.add("perturbation_seed", ParamType::Integer, "-", "0",
+              "seed of the std::mt19937_64 drawing the lattice perturbation's offsets"),
+        0.0, 9007199254740992.0);  // 2^53: every seed a double holds exactly
+}
+
 ParticleSet build_particles(const Scene& scene,
                             const std::vector<std::unique_ptr<Material>>& materials,
                             Bodies& bodies) {
@@ -34,6 +45,7 @@ ParticleSet build_particles(const Scene& scene,
   ParticleSet p;
   const double area = scene.dx * scene.dx;
   int body = 0;
+  LatticePerturbation perturb(scene);  // one sequence over every region, in building order
   for (const auto& region : scene.regions) {
     const Material& m = *materials[region.material];
     std::size_t added = 0;
@@ -64,7 +76,8 @@ ParticleSet build_particles(const Scene& scene,
       // Keep half a spacing between soil and any solid surface, as a lattice-aligned surface
       // does by construction; closer particles would start inside the dummies' support.
       if (too_close_to_a_surface(scene, x)) continue;
-      p.add_soil(x, m.density() * area, m.density(), body, region.material, m.wave_speed());
+      p.add_soil(perturb(x), m.density() * area, m.density(), body, region.material,
+                 m.wave_speed());
       p.velocity.back() = region.velocity;
       ++added;
     }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "config/parameters.hpp"
 #include "core/particles.hpp"
 #include "model/materials/material.hpp"
 #include "model/scene.hpp"
@@ -22,7 +23,12 @@ struct Bodies {
 // which has no soil: only written to the output, as no sum reads a dummy's own density.
 inline constexpr double kDummyDensityWithoutSoil = 1000.0;
 
-// Throws SceneError on geometry mistakes.
+// The keys of the particle building, below [sph]: the seeded perturbation of the soil's
+// lattice (model/lattice_perturbation.hpp, docs/method.md §26).
+void declare_particle_builder_parameters(std::vector<ParamSpec>& out);
+
+// Throws SceneError on geometry mistakes. Soil particles stand on the dx lattice, each moved by
+// the scene's lattice perturbation (none by default).
 ParticleSet build_particles(const Scene& scene,
                             const std::vector<std::unique_ptr<Material>>& materials,
                             Bodies& bodies);

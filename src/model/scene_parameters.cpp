@@ -7,6 +7,7 @@
 #include "core/kernel.hpp"
 #include "model/catalogue.hpp"
 #include "model/initial_stress.hpp"
+#include "model/particle_builder.hpp"
 
 namespace sphwall {
 
@@ -99,6 +100,7 @@ std::vector<ParamSpec> scene_parameters(const std::vector<std::string>& effect_n
 
   b.add("output.vtu", T::Boolean, "-", "true", "write the VTU particle series");
   declare_initial_stress_parameters(specs);
+  declare_particle_builder_parameters(specs);
   return specs;
 }
 
