@@ -43,6 +43,7 @@ add_executable(unit_tests
   checks/test_wall_stability.cpp
   checks/test_critical_gravity.cpp
   studies/test_fos_search.cpp
+  studies/test_ensemble_statistics.cpp
 )
 target_link_libraries(unit_tests PRIVATE sphwall_everything GTest::gtest GTest::gtest_main)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -88,10 +88,20 @@ int main(int argc, char** argv) {
 
   StudyOptions study;
   auto* study_cmd = app.add_subcommand(
-      "study", "run a scene at several resolutions: error, observed order and cost of each");
+      "study",
+      "run a scene at several resolutions (error, observed order and cost of each) and/or "
+      "as an ensemble of seeds (the spread of its figures)");
   study_cmd->add_option("scene", study.scene, "scene file (TOML)")->required();
-  study_cmd->add_option("--refine", study.refine, "lattice spacings dx (m), e.g. 0.05,0.025,0.0125")
-      ->required();
+  study_cmd->add_option(
+      "--refine", study.refine,
+      "lattice spacings dx (m), e.g. 0.05,0.025,0.0125 (this, --ensemble or both)");
+  int ensemble_runs = 0;
+  auto* ensemble = study_cmd->add_option(
+      "--ensemble", ensemble_runs,
+      "N >= 2 runs more, at the finest dx (the scene's without --refine), whose soil lattices "
+      "differ by the seed 1..N of a perturbation: each quantity's spread from round-off");
+  study_cmd->add_option("--perturbation", study.perturbation,
+                        "the ensemble's lattice perturbation, relative to dx (default 1e-9)");
   study_cmd->add_option("-o,--output", study.output, "study folder (default: study)");
   study_cmd->add_option("--vary", study.vary,
                         "also run the refinement with a setting changed: key=v1,v2 (h_over_dx, "
@@ -200,7 +210,10 @@ int main(int argc, char** argv) {
       return code != kOk ? code : reported;
     }
     if (*check_cmd) return check_command(check_scene, check_overrides);
-    if (*study_cmd) return study_command(study);
+    if (*study_cmd) {
+      if (ensemble->count() > 0) study.ensemble = ensemble_runs;
+      return study_command(study);
+    }
     if (*render_cmd) return render::render_command(render);
     if (*compare_cmd) return render::compare_command(compare);
     if (*report_cmd) return report_command(report_folder);

@@ -10,10 +10,11 @@
 #include <sstream>
 
 #include "app/run_command.hpp"
-#include "studies/study_quantities.hpp"
+#include "app/study_ensemble.hpp"
+#include "checks/convergence.hpp"
 #include "core/atomic_file.hpp"
 #include "render/study_plot.hpp"
-#include "checks/convergence.hpp"
+#include "studies/study_quantities.hpp"
 
 namespace sphwall {
 
@@ -139,26 +140,71 @@ void write_csv(const json& study, const std::filesystem::path& file) {
   write_text_atomically(file, csv);
 }
 
-}  // namespace
-
-int study_command(const StudyOptions& o) {
-  std::vector<double> spacings;
-  for (const std::string& item : split(o.refine, ',')) {
+// The spacings of --refine, or an error message.
+bool parse_refine(const std::string& refine, std::vector<double>& spacings, std::string& error) {
+  for (const std::string& item : split(refine, ',')) {
     char* end = nullptr;
     const double dx = std::strtod(item.c_str(), &end);
     if (item.empty() || *end != '\0' || !(dx > 0.0) || !std::isfinite(dx)) {
-      fmt::print(stderr, "error: --refine '{}': '{}' is not a positive spacing in metres; write "
-                         "e.g. --refine 0.05,0.025,0.0125\n", o.refine, item);
-      return kBadInput;
+      error = fmt::format(
+          "--refine '{}': '{}' is not a positive spacing in metres; write e.g. "
+          "--refine 0.05,0.025,0.0125",
+          refine, item);
+      return false;
     }
     spacings.push_back(dx);
   }
   if (spacings.size() < 3) {
-    fmt::print(stderr, "error: --refine '{}': give three spacings or more (the order needs "
-                       "three), e.g. --refine 0.05,0.025,0.0125\n", o.refine);
+    error = fmt::format(
+        "--refine '{}': give three spacings or more (the order needs three), e.g. "
+        "--refine 0.05,0.025,0.0125",
+        refine);
+    return false;
+  }
+  return true;
+}
+
+// What --ensemble and --perturbation ask for, or an error message.
+bool check_ensemble(const StudyOptions& o, std::string& error) {
+  if (*o.ensemble < 2) {
+    error = fmt::format(
+        "--ensemble {}: give two runs or more (a spread needs two), e.g. "
+        "--ensemble 5",
+        *o.ensemble);
+    return false;
+  }
+  if (!(o.perturbation > 0.0 && o.perturbation < 0.1)) {
+    error = fmt::format(
+        "--perturbation {:g}: give an amplitude relative to dx above 0 and below "
+        "0.1, e.g. --perturbation 1e-9 (round-off sized)",
+        o.perturbation);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int study_command(const StudyOptions& o) {
+  std::vector<double> spacings;
+  std::string error;
+  if (o.refine.empty() && !o.ensemble) {
+    error =
+        "give --refine dx1,dx2,dx3 (a refinement), --ensemble N (the spread over N seeds) or "
+        "both";
+  } else if (!o.refine.empty()) {
+    parse_refine(o.refine, spacings, error);
+  }
+  if (error.empty() && o.ensemble) check_ensemble(o, error);
+  if (error.empty() && spacings.empty() && !o.vary.empty()) {
+    error = "--vary changes the refinement's settings: give --refine dx1,dx2,dx3 with it";
+  }
+  if (!error.empty()) {
+    fmt::print(stderr, "error: {}\n", error);
     return kBadInput;
   }
-  std::vector<Variant> variants{{"baseline", {}}};
+  std::vector<Variant> variants;
+  if (!spacings.empty()) variants.push_back({"baseline", {}});
   for (const std::string& text : o.vary) {
     std::string error;
     if (!parse_vary(text, variants, error)) {
@@ -217,6 +263,15 @@ int study_command(const StudyOptions& o) {
     fit_variant(v);
     study["variants"].push_back(v);
   }
+  if (o.ensemble) {
+    // At the finest spacing of the refinement, or the scene's own.
+    std::optional<double> dx;
+    if (!spacings.empty()) dx = *std::min_element(spacings.begin(), spacings.end());
+    json block;
+    const int code = run_ensemble(o, dx, block, quantity_order);
+    if (code != kOk) return code;
+    study[contract::study::kEnsemble] = block;
+  }
   // The quantity the plot and the summary lead with: the first one the case records.
   const std::string primary = quantity_order.empty() ? "" : quantity_order.front();
   study["primary_quantity"] = primary;
@@ -225,7 +280,7 @@ int study_command(const StudyOptions& o) {
   std::filesystem::create_directories(o.output / contract::kPlotsFolder);
   write_text_atomically(o.output / contract::kStudyManifest, study.dump(2) + "\n");
   write_csv(study, o.output / contract::kStudyTable);
-  if (!primary.empty()) {
+  if (!primary.empty() && !variants.empty()) {
     render::plot_error_vs_cost(study, primary,
                                o.output / contract::kPlotsFolder / contract::kErrorVsCostPlot);
   }
@@ -248,6 +303,7 @@ int study_command(const StudyOptions& o) {
       fmt::print("  no observed order of {}: {}\n", primary, c.value("note", "no runs"));
     }
   }
+  if (o.ensemble) print_ensemble(study[contract::study::kEnsemble], quantity_order);
   fmt::print("study: {}\n", std::filesystem::absolute(o.output / contract::kStudyManifest).lexically_normal().string());
   return kOk;
 }

@@ -1,13 +1,18 @@
 // sphwall study SCENE --refine dx1,dx2,dx3 [-o DIR] [--vary key=v1,v2,...]... [--set k=v]...
+// sphwall study SCENE --ensemble N [--perturbation A] [--refine ...] [-o DIR] [--set k=v]...
 // What accuracy costs in time: the scene run at several resolutions (each a normal run folder
 // under DIR/runs/), once with the scene's own settings and once for every varied setting; the
 // quantities of interest of each run with their error (against the analytical value where the
 // case has one, else against a Richardson extrapolation from the three finest runs), the
 // observed order of convergence and the wall time, in DIR/study.json and DIR/study.csv, and the
-// error against wall time in DIR/plots/error_vs_cost.png.
+// error against wall time in DIR/plots/error_vs_cost.png. With --ensemble, N runs more at the
+// finest dx (the scene's own without --refine), seeds 1..N of the lattice perturbation, under
+// DIR/ensemble/seed_K/, and the spread of each quantity over them in study.json's "ensemble"
+// (app/study_ensemble.hpp).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +21,9 @@ namespace sphwall {
 struct StudyOptions {
   std::filesystem::path scene;
   std::filesystem::path output = "study";
-  std::string refine;               // "dx1,dx2,dx3"
+  std::string refine;               // "dx1,dx2,dx3"; empty: no refinement
+  std::optional<int> ensemble;      // N runs differing by the seed; none: no ensemble
+  double perturbation = 1e-9;       // the ensemble's sph.position_perturbation (relative to dx)
   std::vector<std::string> vary;    // "key=v1,v2" (short keys: h_over_dx, cfl, kernel)
   std::vector<std::string> overrides;
   int threads = 0;

@@ -20,6 +20,7 @@
 
 #include "contract/fos_manifest_keys.hpp"
 #include "contract/series_columns.hpp"
+#include "contract/study_manifest_keys.hpp"
 #include "contract/summary_keys.hpp"
 
 namespace sphwall::contract {

@@ -1,12 +1,20 @@
 // sphwall study on a coarse geostatic column: three resolutions, the σyy error against the
-// analytical geostatic state falls as dx shrinks and its observed order is measured.
+// analytical geostatic state falls as dx shrinks and its observed order is measured. The
+// ensemble of seeds on a small backfill against a wall: its statistics recomputed from the
+// seed runs' own summaries.
 #include <gtest/gtest.h>
+#include <toml++/toml.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "contract/run_folder.hpp"
 #include "run_command.hpp"
+#include "studies/study_quantities.hpp"
+#include "summary_file.hpp"
 
 namespace sphwall {
 namespace {
@@ -53,6 +61,116 @@ TEST(Study, RefusesFewerThanThreeSpacings) {
   EXPECT_EQ(result.exit_code, contract::kBadInput);
   EXPECT_NE(result.output.find("--refine"), std::string::npos) << result.output;
   EXPECT_FALSE(std::filesystem::exists(out / contract::kStudyManifest));
+}
+
+namespace ensemble = contract::study::ensemble;
+
+nlohmann::json read_manifest(const std::filesystem::path& study) {
+  std::ifstream in(study / contract::kStudyManifest);
+  return nlohmann::json::parse(in);
+}
+
+// The ensemble block against statistics recomputed here, from each seed's summary.json through
+// the study's own quantities (mean Σv/n; s² = Σ(v − mean)²/(n − 1)).
+void expect_statistics_of_the_seed_runs(const std::filesystem::path& study,
+                                        const nlohmann::json& block) {
+  std::map<std::string, std::vector<double>> values;
+  for (const auto& run : block[ensemble::kRuns]) {
+    const auto summary =
+        testing::read_summary(study / run[ensemble::run::kFolder].get<std::string>());
+    ASSERT_EQ(summary[keys::kStatus], keys::status::kCompleted);
+    for (const Quantity& q : study_quantities(summary)) values[q.name].push_back(q.value);
+  }
+  ASSERT_FALSE(values.empty());
+  ASSERT_EQ(block[ensemble::kStatistics].size(), values.size());
+  for (const auto& [name, v] : values) {
+    const auto& s = block[ensemble::kStatistics][name];
+    const double n = static_cast<double>(v.size());
+    double mean = 0.0, squares = 0.0;
+    for (double x : v) mean += x / n;
+    for (double x : v) squares += (x - mean) * (x - mean);
+    const double sd = std::sqrt(squares / (n - 1.0));
+    const double scale = std::max(std::abs(mean), 1e-300);
+    EXPECT_EQ(s[ensemble::statistics::kCount].get<std::size_t>(), v.size()) << name;
+    EXPECT_NEAR(s[ensemble::statistics::kMean].get<double>(), mean, 1e-12 * scale) << name;
+    EXPECT_NEAR(s[ensemble::statistics::kStd].get<double>(), sd, 1e-9 * std::max(sd, 1e-300))
+        << name;
+    EXPECT_EQ(s[ensemble::statistics::kMin].get<double>(), *std::min_element(v.begin(), v.end()));
+    EXPECT_EQ(s[ensemble::statistics::kMax].get<double>(), *std::max_element(v.begin(), v.end()));
+    if (mean != 0.0) {
+      const double spread = sd / std::abs(mean);
+      EXPECT_NEAR(s[ensemble::statistics::kRelativeSpread].get<double>(), spread, 1e-9 * spread);
+      EXPECT_EQ(s[ensemble::statistics::kVerdict],
+                spread < 0.10 ? ensemble::verdict::kReproducible : ensemble::verdict::kChaotic)
+          << name;
+    }
+  }
+}
+
+TEST(StudyEnsemble, RunsOneFolderASeedAndItsStatisticsAreTheSeedRuns) {
+  const auto scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const auto out = testing::scratch_dir("study_ensemble");
+  const auto result = run_sphwall("study " + scene.string() + " --ensemble 3 -o " + out.string() +
+                                  " --quiet --set time.end=0.03");
+  ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
+  const auto study = read_manifest(out);
+  ASSERT_TRUE(study.contains(contract::study::kEnsemble)) << study.dump(2);
+  const auto& block = study[contract::study::kEnsemble];
+  EXPECT_EQ(block[ensemble::kCount], 3);
+  EXPECT_EQ(block[ensemble::kSeeds], nlohmann::json({1, 2, 3}));
+  EXPECT_EQ(block[ensemble::kAmplitude].get<double>(), 1e-9);  // the default
+  EXPECT_EQ(block[ensemble::kDx].get<double>(), 0.1);          // the scene's own
+  EXPECT_TRUE(study["variants"].empty());                      // no --refine, no refinement
+  ASSERT_EQ(block[ensemble::kRuns].size(), 3u);
+  for (int seed = 1; seed <= 3; ++seed) {
+    const auto folder = out / contract::kEnsembleFolder / contract::ensemble_seed_folder(seed);
+    EXPECT_EQ(block[ensemble::kRuns][seed - 1][ensemble::run::kFolder],
+              "ensemble/seed_" + std::to_string(seed));
+    // Each run's resolved scene holds its seed and the amplitude.
+    const auto resolved = toml::parse_file((folder / contract::kResolvedScene).string());
+    EXPECT_EQ(resolved.at_path("sph.perturbation_seed").value<std::int64_t>(), seed);
+    EXPECT_EQ(resolved.at_path("sph.position_perturbation").value<double>(), 1e-9);
+  }
+  // The two wall quantities of a run with a wall.
+  EXPECT_TRUE(block[ensemble::kStatistics].contains("wall_final_displacement_x_m"));
+  expect_statistics_of_the_seed_runs(out, block);
+  EXPECT_NE(result.output.find("ensemble of 3 seeds"), std::string::npos) << result.output;
+}
+
+TEST(StudyEnsemble, WithARefinementRunsAtItsFinestSpacing) {
+  const auto scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const auto out = testing::scratch_dir("study_ensemble_refine");
+  const auto result = run_sphwall("study " + scene.string() +
+                                  " --refine 0.2,0.1,0.15 --ensemble "
+                                  "2 --perturbation 1e-6 -o " +
+                                  out.string() + " --quiet --set time.end=0.02");
+  ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
+  const auto study = read_manifest(out);
+  ASSERT_EQ(study["variants"][0]["runs"].size(), 3u);
+  const auto& block = study[contract::study::kEnsemble];
+  EXPECT_EQ(block[ensemble::kDx].get<double>(), 0.1);
+  EXPECT_EQ(block[ensemble::kAmplitude].get<double>(), 1e-6);
+  const auto seed_2 = testing::read_summary(out / "ensemble" / "seed_2");
+  EXPECT_EQ(seed_2[keys::kDx].get<double>(), 0.1);
+  expect_statistics_of_the_seed_runs(out, block);
+}
+
+TEST(StudyEnsemble, RefusesFewerThanTwoRunsAndABadAmplitude) {
+  const auto scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const auto out = testing::scratch_dir("study_bad_ensemble");
+  const auto one = run_sphwall("study " + scene.string() + " --ensemble 1 -o " + out.string());
+  EXPECT_EQ(one.exit_code, contract::kBadInput);
+  EXPECT_NE(one.output.find("--ensemble 1: give two runs or more"), std::string::npos)
+      << one.output;
+  const auto large = run_sphwall("study " + scene.string() +
+                                 " --ensemble 2 --perturbation 0.2 -o " + out.string());
+  EXPECT_EQ(large.exit_code, contract::kBadInput);
+  EXPECT_NE(large.output.find("--perturbation 0.2"), std::string::npos) << large.output;
+  const auto neither = run_sphwall("study " + scene.string() + " -o " + out.string());
+  EXPECT_EQ(neither.exit_code, contract::kBadInput);
+  EXPECT_NE(neither.output.find("--ensemble N"), std::string::npos) << neither.output;
+  EXPECT_FALSE(std::filesystem::exists(out / contract::kStudyManifest));
+  EXPECT_FALSE(std::filesystem::exists(out / contract::kEnsembleFolder));
 }
 
 }  // namespace
