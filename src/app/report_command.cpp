@@ -44,8 +44,8 @@ int case_report_command(const fs::path& run_folder, bool quiet) {
 
 namespace {
 
-// A study folder: the report of every run, each with the study's accuracy and cost; the path
-// printed is the finest run's of the study's own settings.
+// A study folder: the report of every run, each with the study's accuracy and cost and its
+// ensemble's spread; the path printed is the finest run's of the study's own settings.
 int study_report_command(const fs::path& folder) {
   nlohmann::json study;
   try {
@@ -69,6 +69,18 @@ int study_report_command(const fs::path& folder) {
         finest_dx = dx;
       }
     }
+  }
+  // The ensemble's runs (STUDY/ensemble/seed_K/); without a refinement, the first seed's is
+  // the report printed.
+  const auto ensemble = study.value(contract::study::kEnsemble, nlohmann::json::object());
+  for (const auto& run :
+       ensemble.value(contract::study::ensemble::kRuns, nlohmann::json::array())) {
+    const fs::path run_folder =
+        folder / run.value(contract::study::ensemble::run::kFolder, std::string());
+    if (!fs::exists(run_folder / contract::kSummary)) continue;
+    const int code = case_report_command(run_folder, true);
+    if (code != kOk) return code;
+    if (finest.empty()) finest = run_folder;
   }
   if (finest.empty()) {
     fmt::print(stderr, "error: {}: the study lists no finished run\n",

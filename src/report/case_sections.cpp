@@ -1,12 +1,12 @@
 #include "report/case_sections.hpp"
 
-
 #include <fmt/format.h>
 
 #include <cmath>
 #include <optional>
 
 #include "contract/run_folder.hpp"
+#include "report/figure_style.hpp"
 #include "report/json_path.hpp"
 #include "report/limit_equilibrium_text.hpp"
 #include "report/number_cell.hpp"
@@ -17,29 +17,6 @@ namespace sphwall::report {
 namespace keys = contract::summary;  // `summary` is the parsed summary.json here
 
 namespace {
-
-// Label, unit and scale of a validation figure by the ending of its key.
-struct FigureStyle {
-  std::string label;
-  std::string unit;
-  double scale;
-};
-
-FigureStyle figure_style(const std::string& key) {
-  std::string label = key;
-  for (char& c : label) c = c == '_' ? ' ' : c;
-  const auto ends = [&](const std::string& s) { return key.ends_with(s); };
-  const auto strip = [&](const std::string& s) { return label.substr(0, label.size() - s.size()); };
-  if (ends("_relative_error")) return {label, "%", 100.0};
-  if (ends("_over_dx")) return {strip(" over dx") + " / dx", "-", 1.0};
-  if (ends("_mm")) return {strip(" mm"), "mm", 1.0};
-  if (ends("_m")) return {strip(" m"), "mm", 1e3};
-  if (ends("_deg")) return {strip(" deg"), "°", 1.0};
-  if (ends("_s")) return {strip(" s"), "s", 1.0};
-  if (ends("_pa")) return {strip(" pa"), "kPa", 1e-3};
-  if (ends("_n_per_m")) return {strip(" n per m"), "kN/m", 1e-3};
-  return {label, "-", 1.0};
-}
 
 std::string degrees(double v) { return format_significant(v, 3) + "°"; }
 std::string millimetres(double metres) { return format_significant(metres * 1e3, 3) + " mm"; }

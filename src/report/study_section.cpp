@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "contract/run_folder.hpp"
+#include "report/ensemble_section.hpp"
 #include "report/json_path.hpp"
 #include "report/number_cell.hpp"
 
@@ -34,7 +35,13 @@ mstch::array study_columns(const std::string& primary) {
 namespace fs = std::filesystem;
 
 fs::path study_of(const fs::path& run_folder) {
-  const fs::path study = fs::absolute(run_folder).lexically_normal().parent_path().parent_path().parent_path();
+  const fs::path run = fs::absolute(run_folder).lexically_normal();
+  // STUDY/ensemble/seed_K/ or STUDY/runs/VARIANT/dx_*/.
+  if (run.parent_path().filename() == contract::kEnsembleFolder &&
+      fs::exists(run.parent_path().parent_path() / contract::kStudyManifest)) {
+    return run.parent_path().parent_path();
+  }
+  const fs::path study = run.parent_path().parent_path().parent_path();
   return fs::exists(study / contract::kStudyManifest) ? study : fs::path();
 }
 
@@ -42,14 +49,15 @@ mstch::node study_section(const fs::path& run_folder) {
   const fs::path study = study_of(run_folder);
   if (study.empty()) return false;
   const nlohmann::json s = read_json_file((study / contract::kStudyManifest).string());
-  const std::string to_study = "../../../";
+  const fs::path own = fs::absolute(run_folder).lexically_normal();
+  const std::string to_study = fs::relative(study, own).generic_string() + "/";
   const std::string source = to_study + contract::kStudyManifest;
   const std::string primary = s.value("primary_quantity", std::string());
-  const fs::path own = fs::absolute(run_folder).lexically_normal();
 
   mstch::array rows;
   mstch::array orders;
-  const auto& variants = s.at("variants");
+  bool in_refinement = false;  // this run is one of the refinement's
+  const auto variants = s.value("variants", nlohmann::json::array());
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const auto& runs = variants[v].at("runs");
     for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -71,6 +79,7 @@ mstch::node study_section(const fs::path& run_folder) {
       add(base + "qoi." + primary + ".error", 1.0);
       const bool this_run =
           (study / runs[r].value("run_folder", std::string())).lexically_normal() == own;
+      in_refinement = in_refinement || this_run;
       rows.push_back(mstch::map{
           {"label", fmt::format("{} {}{}", variants[v].value("name", std::string()),
                                 runs[r].value(contract::summary::kKernel, std::string()),
@@ -87,17 +96,20 @@ mstch::node study_section(const fs::path& run_folder) {
   for (std::size_t k = 0; k < orders.size(); ++k) {
     order_text += (k ? "; " : "") + boost::get<std::string>(orders[k]);
   }
-  mstch::map section{
-      {"intro", fmt::format("This run is one of a refinement study of {} runs. Quantity of "
-                            "interest: {}; its error is taken against the analytical value where "
-                            "the case has one, else against a Richardson extrapolation.",
-                            rows.size(), primary)},
-      {"columns", study_columns(primary)},
-      {"runs", rows},
-      {"study_json", source}};
+  mstch::map section{{"study_json", source}, {"ensemble", ensemble_section(s, source, study, own)}};
+  if (!rows.empty()) {
+    section["refinement"] = mstch::map{
+        {"intro", fmt::format("{} a refinement study of {} runs. Quantity of interest: {}; its "
+                              "error is taken against the analytical value where the case has "
+                              "one, else against a Richardson extrapolation.",
+                              in_refinement ? "This run is one of" : "The study holds", rows.size(),
+                              primary)},
+        {"columns", study_columns(primary)},
+        {"runs", rows}};
+  }
   if (!order_text.empty()) section["order"] = mstch::map{{"text", order_text}};
   const fs::path plot = fs::path(contract::kPlotsFolder) / contract::kErrorVsCostPlot;
-  if (fs::exists(study / plot)) {
+  if (!rows.empty() && fs::exists(study / plot)) {
     section["plot"] = mstch::map{{"src", to_study + plot.generic_string()}};
   }
   return section;

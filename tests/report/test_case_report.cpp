@@ -53,12 +53,30 @@ TEST_F(CaseReport, EveryNumberInItsTablesEqualsTheRunsFiles) {
   EXPECT_GE(values, 50);
 }
 
-// Every table's rows have as many cells as its header, each under the column that names it.
+// The report of the first seed of a study with an ensemble of two (a small backfill against a
+// wall, 0.02 s): the tables of a case report and the study's, with the ensemble's.
+std::string ensemble_run_report() {
+  const fs::path scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const fs::path study = testing::scratch_dir("report/case_in_ensemble");
+  const auto made = run_sphwall("study " + scene.string() + " --ensemble 2 -o " + study.string() +
+                                " --quiet --set time.end=0.02");
+  EXPECT_EQ(made.exit_code, contract::kOk) << made.output;
+  const fs::path seed = study / contract::kEnsembleFolder / contract::ensemble_seed_folder(1);
+  const auto reported = run_sphwall("report " + seed.string());
+  EXPECT_EQ(reported.exit_code, contract::kOk) << reported.output;
+  return testing::read_text(seed / contract::kReport);
+}
+
+// Every table's rows have as many cells as its header, each under the column that names it;
+// so too in the report of an ensemble's run, whose study section has the ensemble's table.
 TEST_F(CaseReport, EveryCellStandsUnderItsOwnHeader) {
   for (const auto& p : testing::misplaced_cells(html_)) ADD_FAILURE() << p;
   std::size_t tables = 0;
   for (auto at = html_.find("<table"); at != std::string::npos; at = html_.find("<table", at + 1)) ++tables;
   EXPECT_GE(tables, 8u);  // design checks, paper, validation, wall, effects, run, parameters
+  const std::string ensemble = ensemble_run_report();
+  ASSERT_NE(ensemble.find("<table class=\"numbers ensemble\">"), std::string::npos);
+  for (const auto& p : testing::misplaced_cells(ensemble)) ADD_FAILURE() << "ensemble run: " << p;
 }
 
 // The check itself: the sweep table as it was (a status cell in each row but no status header)

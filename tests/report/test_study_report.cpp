@@ -40,5 +40,52 @@ TEST(StudyReport, EveryRunShowsTheStudysAccuracyAndCost) {
   }
 }
 
+// A study with both a refinement and an ensemble of two seeds (a small backfill against a wall):
+// every run's report shows the ensemble's table, each of its cells under its own header and each
+// number equal to study.json's, and a sentence of each quantity's verdict.
+TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
+  const fs::path scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const fs::path study = testing::scratch_dir("report/study_ensemble");
+  ASSERT_EQ(run_sphwall("study " + scene.string() + " --refine 0.2,0.15,0.1 --ensemble 2 -o " +
+                        study.string() + " --quiet --set time.end=0.02")
+                .exit_code,
+            contract::kOk);
+  const auto result = run_sphwall("report " + study.string());
+  ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
+  const fs::path seed_1 = study / contract::kEnsembleFolder / contract::ensemble_seed_folder(1);
+  const fs::path finest = study / contract::kStudyRunsFolder / "baseline" / "dx_0.1";
+  for (const fs::path& run : {seed_1, study / contract::kEnsembleFolder / "seed_2", finest}) {
+    const std::string html = testing::read_text(run / contract::kReport);
+    ASSERT_NE(html.find("<h3 id=\"ensemble\">Ensemble: spread from round-off</h3>"),
+              std::string::npos)
+        << run;
+    ASSERT_NE(html.find("<table class=\"numbers ensemble\">"), std::string::npos) << run;
+    for (const auto& p : testing::misplaced_cells(html)) ADD_FAILURE() << run << ": " << p;
+    const auto cells = testing::report_cells(html);
+    int numbers = 0, values = 0;
+    for (const auto& p : testing::mismatched_cells(run, cells, numbers, values))
+      ADD_FAILURE() << run << ": " << p;
+    // Mean, std, min, max and spread of the wall's displacement and tilt: ten numbers from
+    // study.json's ensemble block, each checked above.
+    int ensemble_numbers = 0;
+    for (const auto& c : cells) {
+      if (c.css_class == "num" && c.key.rfind("ensemble.statistics.", 0) == 0) {
+        EXPECT_EQ(c.source, run == finest ? "../../../study.json" : "../../study.json") << run;
+        ++ensemble_numbers;
+      }
+    }
+    EXPECT_EQ(ensemble_numbers, 10) << run;
+    EXPECT_NE(html.find("Wall displacement"), std::string::npos) << run;
+    EXPECT_NE(html.find("over 2 seeds"), std::string::npos) << run;
+    for (const auto& r : testing::relative_references(html)) EXPECT_TRUE(fs::exists(run / r)) << r;
+  }
+  EXPECT_NE(testing::read_text(seed_1 / contract::kReport).find("This run is seed 1."),
+            std::string::npos);
+  // The refinement's table is in the ensemble's reports too, with no run marked as this one.
+  const std::string seed_html = testing::read_text(seed_1 / contract::kReport);
+  EXPECT_NE(seed_html.find("The study holds a refinement study of 3 runs"), std::string::npos);
+  EXPECT_EQ(seed_html.find("(this run)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sphwall

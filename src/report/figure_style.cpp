@@ -1,0 +1,21 @@
+#include "report/figure_style.hpp"
+
+namespace sphwall::report {
+
+FigureStyle figure_style(const std::string& key) {
+  std::string label = key;
+  for (char& c : label) c = c == '_' ? ' ' : c;
+  const auto ends = [&](const std::string& s) { return key.ends_with(s); };
+  const auto strip = [&](const std::string& s) { return label.substr(0, label.size() - s.size()); };
+  if (ends("_relative_error")) return {label, "%", 100.0};
+  if (ends("_over_dx")) return {strip(" over dx") + " / dx", "-", 1.0};
+  if (ends("_mm")) return {strip(" mm"), "mm", 1.0};
+  if (ends("_m")) return {strip(" m"), "mm", 1e3};
+  if (ends("_deg")) return {strip(" deg"), "°", 1.0};
+  if (ends("_s")) return {strip(" s"), "s", 1.0};
+  if (ends("_pa")) return {strip(" pa"), "kPa", 1e-3};
+  if (ends("_n_per_m")) return {strip(" n per m"), "kN/m", 1e-3};
+  return {label, "-", 1.0};
+}
+
+}  // namespace sphwall::report

@@ -1,0 +1,17 @@
+// How a report shows a figure named by a summary key: its label, the unit shown and the factor
+// from the key's SI value to that unit, read from the key's ending ("_m" → mm, "_deg" → °).
+#pragma once
+
+#include <string>
+
+namespace sphwall::report {
+
+struct FigureStyle {
+  std::string label;
+  std::string unit;
+  double scale;
+};
+
+FigureStyle figure_style(const std::string& key);
+
+}  // namespace sphwall::report
