@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "contract/run_folder.hpp"
+#include "report/ensemble_section.hpp"
 #include "report_checks.hpp"
 #include "run_command.hpp"
 
@@ -85,6 +86,28 @@ TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
   const std::string seed_html = testing::read_text(seed_1 / contract::kReport);
   EXPECT_NE(seed_html.find("The study holds a refinement study of 3 runs"), std::string::npos);
   EXPECT_EQ(seed_html.find("(this run)"), std::string::npos);
+}
+
+// The sentence of a quantity, from its numbers: mean ± std when reproducible, the band when not
+// (the wall's displacement in metres shown in mm).
+TEST(EnsembleSentence, QuotesMeanAndStdOrTheBand) {
+  const nlohmann::json reproducible = {{"count", 5},    {"mean", 0.0123},
+                                       {"std", 0.0004}, {"min", 0.0118},
+                                       {"max", 0.0129}, {"relative_spread", 0.0323},
+                                       {"verdict", "reproducible"}};
+  EXPECT_EQ(report::ensemble_sentence("wall_final_displacement_x_m", reproducible),
+            "Wall displacement 12.3 ± 0.4 mm over 5 seeds (3.2 %): reproducible.");
+  const nlohmann::json chaotic = {{"count", 5},    {"mean", 0.0075}, {"std", 0.0021},
+                                  {"min", 0.0051}, {"max", 0.0098},  {"relative_spread", 0.28},
+                                  {"verdict", "chaotic"}};
+  EXPECT_EQ(report::ensemble_sentence("wall_final_displacement_x_m", chaotic),
+            "Wall displacement over 5 seeds: chaotic (spread 28 %); the band is 5.1–9.8 mm, not "
+            "one number.");
+  const nlohmann::json tilt = {{"count", 3},  {"mean", 1.5}, {"std", 0.01},
+                               {"min", 1.49}, {"max", 1.51}, {"relative_spread", 0.01 / 1.5},
+                               {"verdict", "reproducible"}};
+  EXPECT_EQ(report::ensemble_sentence("wall_max_abs_tilt_deg", tilt),
+            "Wall tilt 1.5 ± 0.01° over 3 seeds (0.67 %): reproducible.");
 }
 
 }  // namespace
