@@ -22,6 +22,7 @@ add_executable(unit_tests
   model/test_momentum_balance.cpp
   model/test_pair_pass.cpp
   model/test_region_velocity.cpp
+  model/test_lattice_perturbation.cpp
   model/test_penetration_check.cpp
   model/test_rigid_wall.cpp
   model/test_rigid_wall_effect.cpp
@@ -43,6 +44,7 @@ add_executable(unit_tests
   checks/test_wall_stability.cpp
   checks/test_critical_gravity.cpp
   studies/test_fos_search.cpp
+  studies/test_ensemble_statistics.cpp
 )
 target_link_libraries(unit_tests PRIVATE sphwall_everything GTest::gtest GTest::gtest_main)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

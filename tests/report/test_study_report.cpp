@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "contract/run_folder.hpp"
+#include "report/ensemble_section.hpp"
 #include "report_checks.hpp"
 #include "run_command.hpp"
 
@@ -38,6 +39,75 @@ TEST(StudyReport, EveryRunShowsTheStudysAccuracyAndCost) {
     for (const auto& r : testing::relative_references(html)) EXPECT_TRUE(fs::exists(run / r)) << r;
     EXPECT_NE(html.find("src=\"../../../plots/error_vs_cost.png\""), std::string::npos) << dx;
   }
+}
+
+// A study with both a refinement and an ensemble of two seeds (a small backfill against a wall):
+// every run's report shows the ensemble's table, each of its cells under its own header and each
+// number equal to study.json's, and a sentence of each quantity's verdict.
+TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
+  const fs::path scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const fs::path study = testing::scratch_dir("report/study_ensemble");
+  ASSERT_EQ(run_sphwall("study " + scene.string() + " --refine 0.2,0.15,0.1 --ensemble 2 -o " +
+                        study.string() + " --quiet --set time.end=0.02")
+                .exit_code,
+            contract::kOk);
+  const auto result = run_sphwall("report " + study.string());
+  ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
+  const fs::path seed_1 = study / contract::kEnsembleFolder / contract::ensemble_seed_folder(1);
+  const fs::path finest = study / contract::kStudyRunsFolder / "baseline" / "dx_0.1";
+  for (const fs::path& run : {seed_1, study / contract::kEnsembleFolder / "seed_2", finest}) {
+    const std::string html = testing::read_text(run / contract::kReport);
+    ASSERT_NE(html.find("<h3 id=\"ensemble\">Ensemble: spread from round-off</h3>"),
+              std::string::npos)
+        << run;
+    ASSERT_NE(html.find("<table class=\"numbers ensemble\">"), std::string::npos) << run;
+    for (const auto& p : testing::misplaced_cells(html)) ADD_FAILURE() << run << ": " << p;
+    const auto cells = testing::report_cells(html);
+    int numbers = 0, values = 0;
+    for (const auto& p : testing::mismatched_cells(run, cells, numbers, values))
+      ADD_FAILURE() << run << ": " << p;
+    // Mean, std, min, max and spread of the wall's displacement and tilt: ten numbers from
+    // study.json's ensemble block, each checked above.
+    int ensemble_numbers = 0;
+    for (const auto& c : cells) {
+      if (c.css_class == "num" && c.key.rfind("ensemble.statistics.", 0) == 0) {
+        EXPECT_EQ(c.source, run == finest ? "../../../study.json" : "../../study.json") << run;
+        ++ensemble_numbers;
+      }
+    }
+    EXPECT_EQ(ensemble_numbers, 10) << run;
+    EXPECT_NE(html.find("Wall displacement"), std::string::npos) << run;
+    EXPECT_NE(html.find("over 2 seeds"), std::string::npos) << run;
+    for (const auto& r : testing::relative_references(html)) EXPECT_TRUE(fs::exists(run / r)) << r;
+  }
+  EXPECT_NE(testing::read_text(seed_1 / contract::kReport).find("This run is seed 1."),
+            std::string::npos);
+  // The refinement's table is in the ensemble's reports too, with no run marked as this one.
+  const std::string seed_html = testing::read_text(seed_1 / contract::kReport);
+  EXPECT_NE(seed_html.find("The study holds a refinement study of 3 runs"), std::string::npos);
+  EXPECT_EQ(seed_html.find("(this run)"), std::string::npos);
+}
+
+// The sentence of a quantity, from its numbers: mean ± std when reproducible, the band when not
+// (the wall's displacement in metres shown in mm).
+TEST(EnsembleSentence, QuotesMeanAndStdOrTheBand) {
+  const nlohmann::json reproducible = {{"count", 5},    {"mean", 0.0123},
+                                       {"std", 0.0004}, {"min", 0.0118},
+                                       {"max", 0.0129}, {"relative_spread", 0.0323},
+                                       {"verdict", "reproducible"}};
+  EXPECT_EQ(report::ensemble_sentence("wall_final_displacement_x_m", reproducible),
+            "Wall displacement 12.3 ± 0.4 mm over 5 seeds (3.2 %): reproducible.");
+  const nlohmann::json chaotic = {{"count", 5},    {"mean", 0.0075}, {"std", 0.0021},
+                                  {"min", 0.0051}, {"max", 0.0098},  {"relative_spread", 0.28},
+                                  {"verdict", "chaotic"}};
+  EXPECT_EQ(report::ensemble_sentence("wall_final_displacement_x_m", chaotic),
+            "Wall displacement over 5 seeds: chaotic (spread 28 %); the band is 5.1–9.8 mm, not "
+            "one number.");
+  const nlohmann::json tilt = {{"count", 3},  {"mean", 1.5}, {"std", 0.01},
+                               {"min", 1.49}, {"max", 1.51}, {"relative_spread", 0.01 / 1.5},
+                               {"verdict", "reproducible"}};
+  EXPECT_EQ(report::ensemble_sentence("wall_max_abs_tilt_deg", tilt),
+            "Wall tilt 1.5 ± 0.01° over 3 seeds (0.67 %): reproducible.");
 }
 
 }  // namespace
