@@ -33,6 +33,7 @@ add_executable(unit_tests
   run/test_output_files.cpp
   run/test_run_folder_contract.cpp
   run/test_simulated_onsets.cpp
+  run/test_thrust_along_run.cpp
   run/test_strength_reduction_outcome.cpp
   run/test_wall_contact_history.cpp
   run/test_wall_summary.cpp
