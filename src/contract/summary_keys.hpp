@@ -112,6 +112,11 @@ inline constexpr char kFinalDisplacementY[] = "final_displacement_y_m";
 inline constexpr char kFinalTilt[] = "final_tilt_deg";
 inline constexpr char kMaxAbsDisplacementX[] = "max_abs_displacement_x_m";
 inline constexpr char kMaxAbsTilt[] = "max_abs_tilt_deg";
+// The wall's displacement and tilt when g(t) first reaches the schedule's largest g after the
+// gauge zero (the end of a ramp), and that time: the state the design checks describe.
+inline constexpr char kDesignGravityTime[] = "design_gravity_time_s";
+inline constexpr char kDisplacementXAtDesignGravity[] = "displacement_x_at_design_gravity_m";
+inline constexpr char kTiltAtDesignGravity[] = "tilt_at_design_gravity_deg";
 inline constexpr char kFinalVelocityX[] = "final_velocity_x_m_per_s";
 inline constexpr char kFinalThrustX[] = "final_thrust_x_N_per_m";
 inline constexpr char kFinalThrustY[] = "final_thrust_y_N_per_m";

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <ctime>
 
 #include "checks/column_collapse.hpp"
@@ -190,6 +191,18 @@ void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
                              {w::kFinalThrustHeight, s.thrust_height},
                              {w::kFinalBaseNormal, s.base_normal},
                              {w::kFinalBaseFriction, s.base_friction}};
+    // The state when g first reaches its largest value after the gauge zero (the ramp's end).
+    const auto g = series.column(contract::column::kGravity);
+    if (g.size() == t.size() && !t.empty()) {
+      const double design_g = *std::max_element(g.begin(), g.end());
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        if (t[k] < wall->spec().zero_time || g[k] < design_g * (1.0 - 1e-9)) continue;
+        json_[summary::kWall][w::kDesignGravityTime] = t[k];
+        json_[summary::kWall][w::kDisplacementXAtDesignGravity] = wall_dx[k];
+        json_[summary::kWall][w::kTiltAtDesignGravity] = wall_tilt[k];
+        break;
+      }
+    }
     add_contact(*wall, series, json_[summary::kWall]);
     if (scene_.reference_displacement_mm >= 0.0 || scene_.reference_tilt_deg >= 0.0) {
       namespace paper = summary::paper;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "checks/design_checks.hpp"
@@ -15,6 +16,7 @@
 #include "run/run_summary.hpp"
 #include "run_command.hpp"
 #include "solver/simulation.hpp"
+#include "summary_file.hpp"
 
 namespace sphwall {
 namespace {
@@ -66,9 +68,9 @@ TEST(DesignChecks, EarthPressureCaseIsRankine) {
   EXPECT_FALSE(critical[key::critical::kSlope].contains(key::kGravity));
 }
 
-// cases/slope_failure/ramp_3g.toml: a 10 m, 70° face rising 2 m behind a 4 m wall, clay c = 23.93 kPa,
-// φ = 35°, ρ = 1330 kg/m³; gravity 1 g to 1 s, then up to 3 g at 3 s. Its summary.json from the
-// scene, without running it.
+// cases/slope_failure/ramp_3g.toml: a 10 m, 70° face rising 2 m behind a 4 m wall, clay c = 23.93
+// kPa, φ = 35°, ρ = 1330 kg/m³; gravity 1 g to 1 s, then up to 3 g at 3 s. Its summary.json from
+// the scene, without running it.
 TEST(DesignChecks, SlopeFailureCaseChecksAtOneAndThreeGInTheSummary) {
   const Catalogue catalogue;
   const auto sim = make_simulation(scene_of("cases/slope_failure/ramp_3g.toml"), catalogue);
@@ -174,6 +176,36 @@ TEST(DesignChecks, ABackfillSteeperThanPhiIsNamedNotHidden) {
   EXPECT_TRUE(mentions(d.messages, "steeper than the friction angle"));
   EXPECT_TRUE(mentions(d.messages, "does not stand by itself"));
   EXPECT_FALSE(to_json(d).contains(key::kKaCoulomb));
+}
+
+// `sphwall check --limit-equilibrium` prints, before any step, the design checks summary.json
+// carries after the run (less the two blocks that need the run: the simulated outcome and the
+// run's thrust along the schedule): a list with one object per wall.
+TEST(DesignChecks, CheckCommandPrintsTheSummarysChecksBeforeAnyStep) {
+  const auto scene = testing::source_dir() / "cases" / "verification" / "wall_earth_pressure.toml";
+  const auto out = testing::scratch_dir("checks/check_limit_equilibrium");
+  std::filesystem::create_directories(out);
+  const auto printed = out / "checks.json";
+  const auto check = testing::run_sphwall("check " + scene.string() + " --limit-equilibrium > " +
+                                          printed.string());
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  const auto run = testing::run_sphwall("run " + scene.string() + " -o " + (out / "run").string() +
+                                        " --quiet --set time.end=0.01");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  // The file holds stdout and the one line of stderr ("…: valid; …"): the list is from the
+  // first '[' that opens a line to the last ']'.
+  std::ifstream in(printed);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t begin = text.front() == '[' ? 0 : text.find("\n[") + 1;
+  const std::size_t end = text.rfind(']');
+  ASSERT_NE(end, std::string::npos) << text;
+  const nlohmann::json list = nlohmann::json::parse(text.substr(begin, end + 1 - begin));
+  ASSERT_TRUE(list.is_array());
+  ASSERT_EQ(list.size(), 1u);
+  nlohmann::json from_run = testing::read_summary(out / "run")["design_checks"];
+  from_run.erase(key::kSimulated);
+  from_run.erase(key::kThrustAlongRun);
+  EXPECT_EQ(list[0], from_run);
 }
 
 }  // namespace
