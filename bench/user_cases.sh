@@ -1,6 +1,6 @@
 #!/bin/bash
 # The user's cases, two builds interleaved (old, new, old, new, ...), REPS rounds: the column
-# collapse, the default paper case, the wall earth-pressure case and a strength-reduction trial
+# collapse, the slope-failure case, the wall earth-pressure case and a strength-reduction trial
 # of the vertical cut, each with `sphwall run` to a shortened end time (below; ALL=1: to the
 # scene's own end), on THREADS threads (default 1: a shared machine). One markdown row per run:
 # the process's wall seconds (time to solution, setup and output included), the step loop's
@@ -20,7 +20,7 @@ trap 'rm -rf "$OUT"' EXIT
 # scene : simulated end time of the benchmark run (s)
 RUNS=(
   "validation/column_collapse.toml:0.05"
-  "paper/ramp_3g.toml:1.0"
+  "slope_failure/ramp_3g.toml:1.0"
   "verification/wall_earth_pressure.toml:0.8"
   "fos/vertical_cut.toml:3.5"
 )
