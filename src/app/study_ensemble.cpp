@@ -69,8 +69,14 @@ int run_ensemble(const StudyOptions& o, std::optional<double> dx, json& block,
          {keys::run::kStatus, status},
          {keys::run::kQuantities, qoi}});
   }
+  std::size_t completed = 0;
+  for (const json& r : block[keys::kRuns]) {
+    completed += r.value(keys::run::kStatus, std::string()) == summary::status::kCompleted;
+  }
   json statistics = json::object();
-  for (const auto& [name, list] : values) statistics[name] = to_json(ensemble_statistics(list));
+  for (const auto& [name, list] : values) {
+    statistics[name] = to_json(ensemble_statistics(list, completed));
+  }
   block[keys::kStatistics] = statistics;
   return kOk;
 }

@@ -47,7 +47,8 @@ mstch::array ensemble_columns() {
 
 }  // namespace
 
-std::string ensemble_sentence(const std::string& quantity, const nlohmann::json& s) {
+std::string ensemble_sentence(const std::string& quantity, const nlohmann::json& s,
+                              std::size_t runs) {
   const FigureStyle style = quantity_style(quantity);
   const auto shown = [&](const char* key, int digits) {
     const auto v = number_at(s, key);
@@ -58,6 +59,11 @@ std::string ensemble_sentence(const std::string& quantity, const nlohmann::json&
   const auto spread = number_at(s, stats::kRelativeSpread);
   const std::string percent =
       spread ? format_significant(100.0 * *spread, 2) + " %" : std::string("undefined: mean 0");
+  if (runs > count && count > 0) {
+    return fmt::format("{}: in {} of {} seeds only: {}; where it happens, {}–{}.", style.label,
+                       count, runs, verdict, shown(stats::kMin, 4),
+                       with_unit(shown(stats::kMax, 4), style.unit));
+  }
   if (verdict == keys::verdict::kReproducible) {
     return fmt::format("{} {} ± {} over {} seeds ({}): {}.", style.label, shown(stats::kMean, 4),
                        with_unit(shown(stats::kStd, 2), style.unit), count, percent, verdict);
@@ -77,6 +83,11 @@ mstch::node ensemble_section(const nlohmann::json& manifest, const std::string& 
   const nlohmann::json statistics = block->value(keys::kStatistics, nlohmann::json::object());
   mstch::array rows;
   mstch::array sentences;
+  std::size_t completed = 0;
+  for (const auto& run : block->value(keys::kRuns, nlohmann::json::array())) {
+    completed +=
+        run.value(keys::run::kStatus, std::string()) == contract::summary::status::kCompleted;
+  }
   for (const auto& name : manifest.value("quantities", std::vector<std::string>())) {
     if (!statistics.contains(name)) continue;
     const nlohmann::json& s = statistics[name];
@@ -103,7 +114,7 @@ mstch::node ensemble_section(const nlohmann::json& manifest, const std::string& 
     rows.push_back(mstch::map{
         {"label", style.unit == "-" ? style.label : style.label + " [" + style.unit + "]"},
         {"cells", cells}});
-    sentences.push_back(mstch::map{{"text", ensemble_sentence(name, s)}});
+    sentences.push_back(mstch::map{{"text", ensemble_sentence(name, s, completed)}});
   }
   // Which seed this run is, when it is one of the ensemble's.
   std::string this_run;

@@ -20,6 +20,8 @@ mstch::node ensemble_section(const nlohmann::json& manifest, const std::string& 
 
 // One quantity's sentence from its statistics (study.json ensemble.statistics.NAME), e.g.
 // "Wall displacement 12.3 ± 0.4 mm over 5 seeds (3.2 %): reproducible."
-std::string ensemble_sentence(const std::string& quantity, const nlohmann::json& statistics);
+// `runs`: the ensemble's completed runs; a quantity fewer of them have is said to be so.
+std::string ensemble_sentence(const std::string& quantity, const nlohmann::json& statistics,
+                              std::size_t runs = 0);
 
 }  // namespace sphwall::report

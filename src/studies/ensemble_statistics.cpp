@@ -10,7 +10,7 @@ namespace sphwall {
 
 namespace keys = contract::study::ensemble;
 
-EnsembleStatistics ensemble_statistics(const std::vector<double>& values) {
+EnsembleStatistics ensemble_statistics(const std::vector<double>& values, std::size_t runs) {
   if (values.empty()) throw std::invalid_argument("ensemble_statistics: no values");
   EnsembleStatistics s;
   s.count = values.size();
@@ -34,7 +34,8 @@ EnsembleStatistics ensemble_statistics(const std::vector<double>& values) {
   } else if (*s.std == 0.0) {
     s.relative_spread = 0.0;
   }
-  s.verdict = s.relative_spread && *s.relative_spread < keys::kReproducibleSpread
+  const bool in_every_run = runs == 0 || s.count >= runs;
+  s.verdict = in_every_run && s.relative_spread && *s.relative_spread < keys::kReproducibleSpread
                   ? keys::verdict::kReproducible
                   : keys::verdict::kChaotic;
   return s;

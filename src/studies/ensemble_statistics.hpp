@@ -21,8 +21,10 @@ struct EnsembleStatistics {
   std::string verdict;                    // contract::study::ensemble::verdict::*
 };
 
-// The statistics of `values` (at least one).
-EnsembleStatistics ensemble_statistics(const std::vector<double>& values);
+// The statistics of `values` (at least one) from `runs` completed runs (0: as many as values).
+// A quantity that only some of the runs have (an onset that some seeds show and others do not)
+// is chaotic whatever its spread: whether it happens at all depends on round-off.
+EnsembleStatistics ensemble_statistics(const std::vector<double>& values, std::size_t runs = 0);
 
 // As study.json's ensemble.statistics.NAME holds them (contract::study::ensemble::statistics).
 nlohmann::json to_json(const EnsembleStatistics& statistics);

@@ -17,7 +17,9 @@ TEST(StudyReport, EveryRunShowsTheStudysAccuracyAndCost) {
   const fs::path scene = testing::source_dir() / "cases" / "verification" / "geostatic_column.toml";
   const fs::path study = testing::scratch_dir("report/study");
   ASSERT_EQ(run_sphwall("study " + scene.string() + " --refine 0.1,0.05,0.025 -o " +
-                        study.string() + " --quiet").exit_code, contract::kOk);
+                        study.string() + " --quiet")
+                .exit_code,
+            contract::kOk);
   const auto result = run_sphwall("report " + study.string());
   ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
   const fs::path finest = study / contract::kStudyRunsFolder / "baseline" / "dx_0.025";
@@ -28,12 +30,15 @@ TEST(StudyReport, EveryRunShowsTheStudysAccuracyAndCost) {
     const std::string html = testing::read_text(run / contract::kReport);
     ASSERT_NE(html.find("<section id=\"accuracy\">"), std::string::npos) << dx;
     std::size_t marks = 0;
-    for (auto at = html.find("(this run)"); at != std::string::npos; at = html.find("(this run)", at + 1)) ++marks;
+    for (auto at = html.find("(this run)"); at != std::string::npos;
+         at = html.find("(this run)", at + 1))
+      ++marks;
     EXPECT_EQ(marks, 1u) << dx;
     EXPECT_NE(html.find("Observed order of convergence: "), std::string::npos) << dx;
     int numbers = 0, values = 0;
     for (const auto& p : testing::misplaced_cells(html)) ADD_FAILURE() << p;
-    for (const auto& p : testing::mismatched_cells(run, testing::report_cells(html), numbers, values))
+    for (const auto& p :
+         testing::mismatched_cells(run, testing::report_cells(html), numbers, values))
       ADD_FAILURE() << dx << ": " << p;
     EXPECT_GE(numbers, 3 * 8) << dx;  // eight figures of each of the three runs, and more
     for (const auto& r : testing::relative_references(html)) EXPECT_TRUE(fs::exists(run / r)) << r;
@@ -91,20 +96,33 @@ TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
 // The sentence of a quantity, from its numbers: mean ± std when reproducible, the band when not
 // (the wall's displacement in metres shown in mm).
 TEST(EnsembleSentence, QuotesMeanAndStdOrTheBand) {
-  const nlohmann::json reproducible = {{"count", 5},    {"mean", 0.0123},
-                                       {"std", 0.0004}, {"min", 0.0118},
-                                       {"max", 0.0129}, {"relative_spread", 0.0323},
+  const nlohmann::json reproducible = {{"count", 5},
+                                       {"mean", 0.0123},
+                                       {"std", 0.0004},
+                                       {"min", 0.0118},
+                                       {"max", 0.0129},
+                                       {"relative_spread", 0.0323},
                                        {"verdict", "reproducible"}};
   EXPECT_EQ(report::ensemble_sentence("wall_final_displacement_x_m", reproducible),
             "Wall displacement 12.3 ± 0.4 mm over 5 seeds (3.2 %): reproducible.");
-  const nlohmann::json chaotic = {{"count", 5},    {"mean", 0.0075}, {"std", 0.0021},
-                                  {"min", 0.0051}, {"max", 0.0098},  {"relative_spread", 0.28},
-                                  {"verdict", "chaotic"}};
+  const nlohmann::json chaotic = {
+      {"count", 5},    {"mean", 0.0075},          {"std", 0.0021},       {"min", 0.0051},
+      {"max", 0.0098}, {"relative_spread", 0.28}, {"verdict", "chaotic"}};
   EXPECT_EQ(report::ensemble_sentence("wall_final_displacement_x_m", chaotic),
             "Wall displacement over 5 seeds: chaotic (spread 28 %); the band is 5.1–9.8 mm, not "
             "one number.");
-  const nlohmann::json tilt = {{"count", 3},  {"mean", 1.5}, {"std", 0.01},
-                               {"min", 1.49}, {"max", 1.51}, {"relative_spread", 0.01 / 1.5},
+  // An onset two of five seeds show: said so, with where it happens.
+  const nlohmann::json some = {{"count", 2},          {"mean", 3.0}, {"std", 0.0},
+                               {"min", 3.0},          {"max", 3.0},  {"relative_spread", 0.0},
+                               {"verdict", "chaotic"}};
+  EXPECT_EQ(report::ensemble_sentence("onset_wall_tilting_g", some, 5),
+            "Onset wall tilting g: in 2 of 5 seeds only: chaotic; where it happens, 3–3.");
+  const nlohmann::json tilt = {{"count", 3},
+                               {"mean", 1.5},
+                               {"std", 0.01},
+                               {"min", 1.49},
+                               {"max", 1.51},
+                               {"relative_spread", 0.01 / 1.5},
                                {"verdict", "reproducible"}};
   EXPECT_EQ(report::ensemble_sentence("wall_max_abs_tilt_deg", tilt),
             "Wall tilt 1.5 ± 0.01° over 3 seeds (0.67 %): reproducible.");

@@ -35,6 +35,17 @@ TEST(EnsembleStatistics, TenPercentDecides) {
   EXPECT_EQ(negative.verdict, verdict::kReproducible);
 }
 
+// An onset two seeds of five show (the case's tilt at 3.0 g, README "Paper cases") is
+// chaotic though the two agree: whether it happens at all depends on round-off.
+TEST(EnsembleStatistics, AQuantityOnlySomeRunsHaveIsChaotic) {
+  const EnsembleStatistics two_of_five = ensemble_statistics({3.0, 3.0}, 5);
+  EXPECT_EQ(two_of_five.count, 2u);
+  EXPECT_DOUBLE_EQ(*two_of_five.relative_spread, 0.0);
+  EXPECT_EQ(two_of_five.verdict, contract::study::ensemble::verdict::kChaotic);
+  EXPECT_EQ(ensemble_statistics({3.0, 3.0}, 2).verdict,
+            contract::study::ensemble::verdict::kReproducible);
+}
+
 TEST(EnsembleStatistics, RoundOffSmallSpreadOnALargeMean) {
   // 1e8 ± 1e-4: a one-pass Σv² − n·mean² would return 0 or noise; two passes keep s = 1e-4.
   const auto s = ensemble_statistics({1e8 - 1e-4, 1e8 + 1e-4});
