@@ -60,6 +60,7 @@ TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
   ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
   const fs::path seed_1 = study / contract::kEnsembleFolder / contract::ensemble_seed_folder(1);
   const fs::path finest = study / contract::kStudyRunsFolder / "baseline" / "dx_0.1";
+  const auto manifest = nlohmann::json::parse(testing::read_text(study / contract::kStudyManifest));
   for (const fs::path& run : {seed_1, study / contract::kEnsembleFolder / "seed_2", finest}) {
     const std::string html = testing::read_text(run / contract::kReport);
     ASSERT_NE(html.find("<h3 id=\"ensemble\">Ensemble: spread from round-off</h3>"),
@@ -71,8 +72,15 @@ TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
     int numbers = 0, values = 0;
     for (const auto& p : testing::mismatched_cells(run, cells, numbers, values))
       ADD_FAILURE() << run << ": " << p;
-    // Mean, std, min, max and spread of the wall's displacement and tilt: ten numbers from
-    // study.json's ensemble block, each checked above.
+    // Mean, std, min, max and spread of each of the wall's quantities (displacements and tilts):
+    // the numbers of study.json's ensemble block, each checked above.
+    int expected = 0;
+    for (const auto& [name, s] : manifest["ensemble"]["statistics"].items()) {
+      for (const char* key : {"mean", "std", "min", "max", "relative_spread"}) {
+        expected += s[key].is_number();
+      }
+    }
+    EXPECT_GE(expected, 10);  // the displacement and the tilt at least
     int ensemble_numbers = 0;
     for (const auto& c : cells) {
       if (c.css_class == "num" && c.key.rfind("ensemble.statistics.", 0) == 0) {
@@ -80,7 +88,7 @@ TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
         ++ensemble_numbers;
       }
     }
-    EXPECT_EQ(ensemble_numbers, 10) << run;
+    EXPECT_EQ(ensemble_numbers, expected) << run;
     EXPECT_NE(html.find("Wall displacement"), std::string::npos) << run;
     EXPECT_NE(html.find("over 2 seeds"), std::string::npos) << run;
     for (const auto& r : testing::relative_references(html)) EXPECT_TRUE(fs::exists(run / r)) << r;
