@@ -26,7 +26,11 @@ for c in $CFLS; do
   python3 - "$OUT/cfl_$c/summary.json" "$c" "$rc" "$wall" "$load" <<'PY'
 import json, sys
 path, c, rc, wall, load = sys.argv[1:]
-s = json.load(open(path))
+try:
+    s = json.load(open(path))
+except OSError:  # rejected before the run (exit 2: C above the table's ceiling)
+    print(f"| {c} | {rc} | — | {float(wall):.1f} | {load} | no summary.json |")
+    sys.exit(0)
 v = s.get("validation", {})
 row = [c, rc, str(s["steps"]), "%.1f" % float(wall), load]
 if v.get("kind") == "column_collapse":
