@@ -195,12 +195,11 @@ void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
     const auto g = series.column(contract::column::kGravity);
     if (g.size() == t.size() && !t.empty()) {
       const double design_g = *std::max_element(g.begin(), g.end());
-      for (std::size_t k = 0; k < t.size(); ++k) {
-        if (t[k] < wall->spec().zero_time || g[k] < design_g * (1.0 - 1e-9)) continue;
+      const std::size_t k = first_row_reaching(t, g, design_g, wall->spec().zero_time);
+      if (k < t.size()) {
         json_[summary::kWall][w::kDesignGravityTime] = t[k];
         json_[summary::kWall][w::kDisplacementXAtDesignGravity] = wall_dx[k];
         json_[summary::kWall][w::kTiltAtDesignGravity] = wall_tilt[k];
-        break;
       }
     }
     add_contact(*wall, series, json_[summary::kWall]);

@@ -6,6 +6,14 @@
 
 namespace sphwall {
 
+std::size_t first_row_reaching(const std::vector<double>& time, const std::vector<double>& gravity,
+                               double level, double from) {
+  for (std::size_t k = 0; k < time.size() && k < gravity.size(); ++k) {
+    if (time[k] >= from && gravity[k] >= level * (1.0 - 1e-9)) return k;
+  }
+  return time.size();
+}
+
 nlohmann::json thrust_along_run(const DesignChecks& checks, const TimeSeries& series,
                                 int wall_index, double zero_time, double window) {
   namespace key = contract::summary::design;
@@ -16,14 +24,7 @@ nlohmann::json thrust_along_run(const DesignChecks& checks, const TimeSeries& se
   const auto thrust = series.column(contract::wall_columns(wall_index).thrust_x);
   if (t.empty() || g.size() != t.size() || thrust.size() != t.size()) return out;
   for (const ChecksAtGravity& level : checks.curve) {
-    // The first row from the gauge zero at which g(t) has reached the level (to round-off).
-    std::size_t first = t.size();
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      if (t[k] >= zero_time && g[k] >= level.gravity * (1.0 - 1e-9)) {
-        first = k;
-        break;
-      }
-    }
+    const std::size_t first = first_row_reaching(t, g, level.gravity, zero_time);
     if (first == t.size()) continue;
     double sum = 0.0;
     int rows = 0;

@@ -5,12 +5,18 @@
 // harder until the soil behind it has yielded, and this list shows by how much.
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "checks/design_checks.hpp"
 #include "core/time_series.hpp"
 
 namespace sphwall {
+
+// The first row at or after `from` whose g has reached `level` (to round-off); size() if none.
+std::size_t first_row_reaching(const std::vector<double>& time, const std::vector<double>& gravity,
+                               double level, double from);
 
 // Entries of contract::summary::design::thrust_along_run, for wall `wall_index`, from
 // `zero_time`; g values the run never reached are left out.
