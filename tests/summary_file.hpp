@@ -1,12 +1,12 @@
 // Reads the summary.json of a run folder, and runs a scene into one.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "contract/run_folder.hpp"
 #include "run_command.hpp"
@@ -35,6 +35,16 @@ inline bool has_effect(const nlohmann::json& summary, const std::string& name) {
   namespace keys = contract::summary;
   for (const auto& e : summary[keys::kEffects]) {
     if (e[keys::effect::kName] == name) return true;
+  }
+  return false;
+}
+
+// Whether an effect or a term of a fused pass (a part of a name "a+b+c") is `name`.
+inline bool has_term(const nlohmann::json& summary, const std::string& name) {
+  namespace keys = contract::summary;
+  for (const auto& e : summary[keys::kEffects]) {
+    const std::string joined = "+" + e[keys::effect::kName].get<std::string>() + "+";
+    if (joined.find("+" + name + "+") != std::string::npos) return true;
   }
   return false;
 }

@@ -111,8 +111,15 @@ mstch::node criterion(const std::vector<Trial>& trials) {
     for (const auto& e : t.summary.value(summary::kEffects, json::array())) {
       const std::string name = e.value(summary::effect::kName, std::string());
       effects += (effects.empty() ? "" : ", ") + name;
+      // Its own pass ("artificial_stress"), or a term of the forces pass, whose reason names
+      // each term's after the pass's own ("…; artificial_stress implied by cohesion > 0; …").
+      const std::string reason = e.value(summary::effect::kReason, std::string());
       if (name == "artificial_stress") {
-        artificial_stress = e.value(summary::effect::kReason, std::string());
+        artificial_stress = reason;
+      } else if (("+" + name + "+").find("+artificial_stress+") != std::string::npos) {
+        const std::string marker = "artificial_stress ";
+        const auto at = reason.find(marker);
+        if (at != std::string::npos) artificial_stress = reason.substr(at + marker.size());
       }
     }
     return mstch::map{
@@ -146,20 +153,21 @@ mstch::node accuracy_cost(const json& manifest) {
   const std::string k = std::string(fos::kCoarser) + ".";
   auto row = [&](const std::string& label, const std::string& dx, const std::string& fos_key,
                  const std::string& width, const std::string& seconds, std::string count) {
-    return mstch::map{{"label", label},
-                      {"cells", mstch::array{manifest_cell(manifest, dx, 1.0, "dx"),
-                                             manifest_cell(manifest, fos_key, 1.0, "fos",
-                                                           kFactorDigits),
-                                             manifest_cell(manifest, width, 1.0, "width"),
-                                             mstch::map{{"cell", false},
-                                                        {"text", std::move(count)},
-                                                        {"column", std::string("trials")}},
-                                             manifest_cell(manifest, seconds, 1.0, "seconds")}}};
+    return mstch::map{
+        {"label", label},
+        {"cells", mstch::array{manifest_cell(manifest, dx, 1.0, "dx"),
+                               manifest_cell(manifest, fos_key, 1.0, "fos", kFactorDigits),
+                               manifest_cell(manifest, width, 1.0, "width"),
+                               mstch::map{{"cell", false},
+                                          {"text", std::move(count)},
+                                          {"column", std::string("trials")}},
+                               manifest_cell(manifest, seconds, 1.0, "seconds")}}};
   };
   const std::size_t trials = manifest.value(fos::kTrials, json::array()).size();
   mstch::array rows{
-      row("this search", fos::kDx, fos::kFos, std::string(fos::kBracket) + "." + fos::bracket::kWidth,
-          fos::kTotalWallSeconds, std::to_string(trials)),
+      row("this search", fos::kDx, fos::kFos,
+          std::string(fos::kBracket) + "." + fos::bracket::kWidth, fos::kTotalWallSeconds,
+          std::to_string(trials)),
       row(std::string("coarser (") + coarser.value(c::kStatus, std::string("not run")) + ")",
           k + c::kDx, k + c::kFos, k + c::kBracketWidth, k + c::kTotalWallSeconds,
           std::to_string(coarser.value(c::kTrialCount, 0)))};
@@ -249,8 +257,7 @@ mstch::node failing_frame(const std::vector<Trial>& trials, const fs::path& fold
   try {
     render::draw_run_frame(folder / first->folder, render::RunFrameDrawing{},
                            folder / contract::kPlotsFolder / contract::kFosSlipSurfacePlot);
-    out["slip_surface"] =
-        std::string(contract::kPlotsFolder) + "/" + contract::kFosSlipSurfacePlot;
+    out["slip_surface"] = std::string(contract::kPlotsFolder) + "/" + contract::kFosSlipSurfacePlot;
   } catch (const render::InputError&) {
     // A trial folder without frames: the report says so below.
   }

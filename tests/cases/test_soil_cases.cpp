@@ -12,6 +12,7 @@ namespace {
 
 namespace keys = contract::summary;
 using testing::has_effect;
+using testing::has_term;
 using testing::read_summary;
 using testing::run_sphwall;
 
@@ -48,7 +49,8 @@ TEST(ColumnCollapse, ComesToRestWithRunoutAndWedgeInBounds) {
   EXPECT_NEAR(v["aspect_ratio"].get<double>(), kColumnHeight / kColumnLength, 1e-12);
   EXPECT_GT(v["normalised_runout_thick"].get<double>(), 0.9 * kLubeRunout);
   EXPECT_LT(v["normalised_runout_thick"].get<double>(), 2.0 * kLubeRunout);
-  EXPECT_GE(v["normalised_runout_farthest"].get<double>(), v["normalised_runout_thick"].get<double>());
+  EXPECT_GE(v["normalised_runout_farthest"].get<double>(),
+            v["normalised_runout_thick"].get<double>());
   EXPECT_GT(v["failure_angle_deg"].get<double>(), kFrictionAngle);
   EXPECT_LT(v["failure_angle_deg"].get<double>(), kRankineAngle + 5.0);
   // What the summary reports beside its figures is the literature's.
@@ -57,7 +59,7 @@ TEST(ColumnCollapse, ComesToRestWithRunoutAndWedgeInBounds) {
   // The column keeps its top at the wall (a = 0.5: the top-left corner lies in the static wedge).
   EXPECT_NEAR(v["final_height_m"].get<double>(), kColumnHeight, 0.004);
   // Cohesionless soil: the artificial stress is never constructed.
-  EXPECT_FALSE(has_effect(s, "artificial_stress"));
+  EXPECT_FALSE(has_term(s, "artificial_stress"));
   EXPECT_TRUE(has_effect(s, "dummy_boundary"));
 }
 
@@ -68,7 +70,7 @@ TEST(ColumnCollapse, ComesToRestWithRunoutAndWedgeInBounds) {
 TEST(CohesiveBlock, StandsWithArtificialStress) {
   const auto s = run_case("cohesive_block.toml", "cohesive_block");
   ASSERT_EQ(s[keys::kStatus], keys::status::kCompleted);
-  EXPECT_TRUE(has_effect(s, "artificial_stress"));
+  EXPECT_TRUE(has_term(s, "artificial_stress"));
   const auto& h = s[keys::kHealth];
   EXPECT_GT(h[keys::health::kMinPairDistanceOverDx].get<double>(), 0.5);
   EXPECT_LT(h[keys::health::kPeakKineticEnergy].get<double>(), 0.01 * 486.0 * 9.81 * 0.6);
@@ -80,7 +82,7 @@ TEST(CohesiveBlock, StandsWithArtificialStress) {
 TEST(CohesiveBlock, ClumpsWithoutArtificialStress) {
   const auto s = run_case("cohesive_block.toml", "cohesive_block_no_as",
                           "--set artificial_stress.implied_by_cohesion=false");
-  EXPECT_FALSE(has_effect(s, "artificial_stress"));
+  EXPECT_FALSE(has_term(s, "artificial_stress"));
   const auto& h = s[keys::kHealth];
   EXPECT_LT(h[keys::health::kMinPairDistanceOverDx].get<double>(), 0.25);
   EXPECT_GT(h[keys::health::kFinalMaxDisplacement].get<double>(), 5 * 0.02);
@@ -91,8 +93,8 @@ TEST(CohesiveBlock, ClumpsWithoutArtificialStress) {
 TEST(CutSlope, StandsWithCohesionAndFailsWhenLowered) {
   const auto stands = run_case("cut_slope.toml", "cut_slope_stands");
   EXPECT_LT(stands[keys::kHealth][keys::health::kFinalMaxDisplacement].get<double>(), 0.02);
-  const auto fails = run_case("cut_slope.toml", "cut_slope_fails",
-                              "--set materials.clay.cohesion=300");
+  const auto fails =
+      run_case("cut_slope.toml", "cut_slope_fails", "--set materials.clay.cohesion=300");
   EXPECT_EQ(fails[keys::kStatus], keys::status::kCompleted);
   EXPECT_GT(fails[keys::kHealth][keys::health::kFinalMaxDisplacement].get<double>(), 0.25);
 }

@@ -17,13 +17,14 @@ namespace {
 
 namespace keys = contract::summary;
 using testing::has_effect;
+using testing::has_term;
 using testing::read_summary;
 
 nlohmann::json run_healthy(const std::string& scene, const std::string& name,
                            const std::string& sets) {
   // Exit 3 would name the failed health check.
-  auto s = testing::run_to_summary(testing::source_dir() / "cases" / scene, "stability/" + name,
-                                   sets);
+  auto s =
+      testing::run_to_summary(testing::source_dir() / "cases" / scene, "stability/" + name, sets);
   EXPECT_EQ(s[keys::kStatus], keys::status::kCompleted);
   return s;
 }
@@ -66,7 +67,7 @@ double potential_energy_released(const std::filesystem::path& out, double g_max)
 // bound this replaces, the whole soil falling 14 m at 3 g (7.9e7 J/m), was 455 times the peak.
 TEST(Stability, CohesiveSlopeUnderTheThreeGRamp) {
   const auto s = run_healthy("slope_failure/ramp_3g.toml", "ramp_3g", "--set sph.dx=0.5");
-  EXPECT_TRUE(has_effect(s, "artificial_stress"));
+  EXPECT_TRUE(has_term(s, "artificial_stress"));
   const double peak = s["health"]["peak_kinetic_energy"];
   const double released = potential_energy_released(
       std::filesystem::path(SPHWALL_TEST_OUTPUT_DIR) / "stability" / "ramp_3g", 3.0 * 9.81);
@@ -79,7 +80,8 @@ TEST(Stability, CohesiveSlopeUnderTheThreeGRamp) {
 // μ = 0.1: the 3 g slope pushes the wall metres along its base (design checks say it must
 // slide: F_s < 1) without overturning, and it comes to rest in equilibrium.
 TEST(Stability, LowFrictionWallSlidesAndComesToRest) {
-  const auto s = run_healthy("slope_failure/ramp_3g_mu010.toml", "ramp_3g_mu010", "--set sph.dx=0.5");
+  const auto s =
+      run_healthy("slope_failure/ramp_3g_mu010.toml", "ramp_3g_mu010", "--set sph.dx=0.5");
   const auto& wall = s[keys::kWall];
   EXPECT_GT(wall[keys::wall::kFinalDisplacementX].get<double>(), 1.0);
   EXPECT_LT(std::abs(wall[keys::wall::kMaxAbsTilt].get<double>()), 5.0);
@@ -125,10 +127,9 @@ TEST(Stability, GeostaticColumnDoesNotCreepInTenSeconds) {
   const double e = 5.0e6, nu = 0.3, rho = 2000.0, g = 9.81, h = 1.0;
   const double m = e * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
   const double strain_energy = rho * rho * g * g * h * h * h / (6.0 * m);
-  const auto ke = testing::series_dataset(
-      std::filesystem::path(SPHWALL_TEST_OUTPUT_DIR) / "stability" / "geostatic_10s" /
-          contract::kSeriesHdf5,
-      contract::column::kKineticEnergy);
+  const auto ke = testing::series_dataset(std::filesystem::path(SPHWALL_TEST_OUTPUT_DIR) /
+                                              "stability" / "geostatic_10s" / contract::kSeriesHdf5,
+                                          contract::column::kKineticEnergy);
   ASSERT_GT(ke.size(), 1000u);  // rows every 0.01 s
   EXPECT_LT(*std::max_element(ke.begin(), ke.end()), 1e-2 * strain_energy);
   const double second = *std::max_element(ke.begin() + 100, ke.begin() + 200);

@@ -1,16 +1,18 @@
-// The artificial stress (src/model/effects/artificial_stress.*, docs/method.md §6) against
+// The artificial stress (src/model/terms/artificial_stress.*, docs/method.md §6) against
 // Gray, Monaghan & Swift 2001 (their eqs. for R in the principal frame): R'_a = −ε σ'_a/ρ² for a
 // tensile principal stress σ'_a > 0, 0 for a compressive one, rotated back to x–y. Built as the
 // catalogue builds it, listed on the lattice block (tests/scenes/lattice_block.toml) with
-// ε = 0.4 (not the default, so that the scene's value is seen to be used).
+// ε = 0.4 (not the default, so that the scene's value is seen to be used), with the pair passes
+// unfused so that the term is a pass of its own; the last test holds the fused forces pass to
+// the two passes one after the other.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "model/catalogue.hpp"
-#include "model/effects/artificial_stress.hpp"
 #include "model/scene_loader.hpp"
+#include "model/terms/artificial_stress.hpp"
 #include "model/terms/pair_pass.hpp"
 #include "model/terms/stress_divergence.hpp"
 #include "run_command.hpp"
@@ -24,20 +26,27 @@ constexpr double kRho = 1800.0;
 
 std::unique_ptr<Simulation> block() {
   const Catalogue catalogue;
-  auto sim = make_simulation(
-      load_scene(testing::source_dir() / "tests" / "scenes" / "lattice_block.toml",
-                 {"effects=[\"artificial_stress\"]", "artificial_stress.epsilon=0.4"},
-                 catalogue.parameters()),
-      catalogue);
+  auto sim =
+      make_simulation(load_scene(testing::source_dir() / "tests" / "scenes" / "lattice_block.toml",
+                                 {"effects=[\"artificial_stress\"]",
+                                  "artificial_stress.epsilon=0.4", "sph.fused_pair_passes=false"},
+                                 catalogue.parameters()),
+                      catalogue);
   sim->loop->initialise();
   return sim;
 }
 
-ArtificialStress& artificial_stress_of(Simulation& sim) {
+using ArtificialStressPass = PairPass<ArtificialStress>;
+
+ArtificialStressPass& artificial_stress_pass(Simulation& sim) {
   for (auto& e : sim.loop->effects()) {
-    if (auto* a = dynamic_cast<ArtificialStress*>(e.effect.get())) return *a;
+    if (auto* a = dynamic_cast<ArtificialStressPass*>(e.effect.get())) return *a;
   }
-  throw std::runtime_error("no artificial stress");
+  throw std::runtime_error("no artificial stress pass");
+}
+
+const ArtificialStress& artificial_stress_of(Simulation& sim) {
+  return artificial_stress_pass(sim).first();
 }
 
 Mat2 rotation(double angle) {
@@ -116,7 +125,7 @@ TEST(ArtificialStress, InThePairSums) {
   std::vector<Vec2> pair_acceleration(pair_velocity.size(), Vec2::Zero());
   StepContext ctx{
       p, sim->loop->neighbours(), sim->loop->kernel(), pair_velocity, pair_acceleration, 0.0, 0.0};
-  ArtificialStress& as = artificial_stress_of(*sim);
+  ArtificialStressPass& as = artificial_stress_pass(*sim);
 
   for (std::size_t i = 0; i < n; ++i) {
     p.stress[i].plane = principal(-1.0e4, -3.0e4, deg(20.0));
@@ -154,11 +163,12 @@ TEST(ArtificialStress, InThePairSums) {
 // The tiny block on its floor with the artificial stress listed, under a stress that turns from
 // compression to tension across the block and rotates along it.
 struct MixedStressBlock {
-  explicit MixedStressBlock(const std::string& exponent) {
+  explicit MixedStressBlock(const std::string& exponent, bool fused = false) {
     const Catalogue catalogue;
     sim = make_simulation(
         load_scene(testing::source_dir() / "tests" / "scenes" / "tiny_block.toml",
-                   {"effects=[\"artificial_stress\"]", "artificial_stress.exponent=" + exponent},
+                   {"effects=[\"artificial_stress\"]", "artificial_stress.exponent=" + exponent,
+                    std::string("sph.fused_pair_passes=") + (fused ? "true" : "false")},
                    catalogue.parameters()),
         catalogue);
     sim->loop->initialise();
@@ -178,15 +188,19 @@ struct MixedStressBlock {
     StepContext ctx{p,  sim->loop->neighbours(), sim->loop->kernel(), pair_velocity, shares, 0.0,
                     0.0};
     for (std::size_t i = 0; i < p.soil_count(); ++i) p.acceleration[i].setZero();
-    sum(artificial_stress_of(*sim), ctx);
+    sum(*sim, ctx);
     return {std::vector<Vec2>(p.acceleration.begin(), p.acceleration.begin() + p.soil_count()),
             shares};
   }
   std::unique_ptr<Simulation> sim;
 };
 
-void fast(ArtificialStress& as, StepContext& ctx) { as.forces(ctx); }
-void every_pair(ArtificialStress& as, StepContext& ctx) { as.forces_over_every_pair(ctx); }
+void fast(Simulation& sim, StepContext& ctx) { artificial_stress_pass(sim).forces(ctx); }
+// The reference: R for every particle, every pair, std::pow (ArtificialStress::over_every_pair).
+void every_pair(Simulation& sim, StepContext& ctx) {
+  PairPass<ArtificialStress>(Phase::Forces, false, artificial_stress_of(sim).over_every_pair())
+      .forces(ctx);
+}
 
 TEST(ArtificialStress, SkippingZeroPairsChangesNoBit) {
   MixedStressBlock block("1.5");
@@ -241,6 +255,61 @@ TEST(ArtificialStress, TabledPowerAgreesWithStdPowToRoundOff) {
     differing += a[i] != expected[i];
   }
   EXPECT_GT(differing, 0u);  // the table is in use (else this test says nothing)
+}
+
+// Fused into the forces pass (the default), the term gives the accelerations and dummy shares of
+// the stress-divergence pass followed by its own pass, up to the order of the additions: within
+// 1e-13 of the sum of the pairs' magnitudes, Σ_j m (‖S_i + S_j‖ + A ‖R_i + R_j‖) ‖∇W_ij‖ with
+// S = σ/ρ² and A the largest f^n (a few tens of terms, each rounded at 1.1e-16).
+TEST(ArtificialStress, FusedIntoTheForcesPassAsTheTwoPassesInTurn) {
+  using Fused = PairPass<StressDivergence, ArtificialStress>;
+  MixedStressBlock fused_block("2.55", true);
+  MixedStressBlock separate_block("2.55", false);
+  Fused* fused = nullptr;
+  for (auto& e : fused_block.sim->loop->effects()) {
+    if (auto* f = dynamic_cast<Fused*>(e.effect.get())) fused = f;
+  }
+  ASSERT_NE(fused, nullptr);
+  EXPECT_EQ(fused->name(), "stress_divergence+artificial_stress");
+  EXPECT_TRUE(fused->capabilities().reads_kernel_values);
+  const auto [a, shares] =
+      fused_block.run([&](Simulation&, StepContext& ctx) { fused->forces(ctx); });
+  const auto [expected, expected_shares] =
+      separate_block.run([](Simulation& sim, StepContext& ctx) {
+        PairPass<StressDivergence>(Phase::Forces, false, {}).forces(ctx);
+        artificial_stress_pass(sim).forces(ctx);
+      });
+  const ParticleSet& p = separate_block.sim->particles;
+  const auto& lists = separate_block.sim->loop->neighbours();
+  const auto& kernel = separate_block.sim->loop->kernel();
+  const double largest = std::pow(kernel.value(0.0) / kernel.value(0.02), 2.55);
+  const ArtificialStress& as = artificial_stress_of(*separate_block.sim);
+  ASSERT_GT(as.tensile_count(), 0u);
+  auto s_of = [&](std::size_t i) {
+    return Mat2(p.stress[i].plane / (p.density[i] * p.density[i]));
+  };
+  double artificial_part = 0.0;
+  for (std::size_t i = 0; i < p.soil_count(); ++i) {
+    const Mat2 ri = as.artificial_stress(p.stress[i].plane, p.density[i]);
+    double scale = 0.0;
+    for (const auto& e : lists.inner.row(i)) {
+      const Mat2 rj = as.artificial_stress(p.stress[e.j].plane, p.density[e.j]);
+      scale += p.mass[e.j] * ((s_of(i) + s_of(e.j)).norm() + largest * (ri + rj).norm()) *
+               e.grad(p.position[i] - p.position[e.j]).norm();
+    }
+    std::size_t k = lists.boundary.begin_index(i);
+    for (const auto& e : lists.boundary.row(i)) {
+      // A dummy's S and R are the particle's reflected: ‖X_i + X_B‖ ≤ 2 ‖X_i‖.
+      const double share_scale = p.mass[i] * 2.0 * (s_of(i).norm() + largest * ri.norm()) *
+                                 e.grad(p.position[i] - p.position[e.j]).norm();
+      EXPECT_LE((shares[k] - expected_shares[k]).norm(), 1e-13 * share_scale) << k;
+      scale += share_scale;
+      ++k;
+    }
+    EXPECT_LE((a[i] - expected[i]).norm(), 1e-13 * scale) << i;
+    artificial_part = std::max(artificial_part, largest * ri.norm());
+  }
+  EXPECT_GT(artificial_part, 0.0);  // the term added something (else this says nothing)
 }
 
 }  // namespace

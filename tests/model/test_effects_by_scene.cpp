@@ -16,6 +16,7 @@ namespace {
 
 namespace keys = contract::summary;
 using testing::has_effect;
+using testing::has_term;
 using testing::read_summary;
 using testing::run_sphwall;
 
@@ -67,8 +68,8 @@ bool any_effect_mentions(const nlohmann::json& summary, const std::string& part)
 }
 
 TEST(EffectsByScene, ArtificialViscosityOnlyWhenListed) {
-  const auto without = run_scene("backfill_no_wall.toml", "effects_no_viscosity",
-                                 R"(--set 'effects=["gravity"]')");
+  const auto without =
+      run_scene("backfill_no_wall.toml", "effects_no_viscosity", R"(--set 'effects=["gravity"]')");
   expect_called_every_step(without, "stress_divergence", 1, 1);
   EXPECT_FALSE(any_effect_mentions(without, "artificial_viscosity"));
   const auto with = run_scene("backfill_no_wall.toml", "effects_viscosity");
@@ -76,25 +77,7 @@ TEST(EffectsByScene, ArtificialViscosityOnlyWhenListed) {
   EXPECT_FALSE(has_effect(with, "stress_divergence"));  // not a second, separate pass
 }
 
-TEST(EffectsByScene, ArtificialStressOnlyWithCohesionOrWhenListed) {
-  const auto dry = run_scene("backfill_no_wall.toml", "effects_dry");
-  EXPECT_FALSE(has_effect(dry, "artificial_stress"));
-  const auto cohesive = run_scene("backfill_no_wall.toml", "effects_cohesive", kCohesive);
-  expect_called_every_step(cohesive, "artificial_stress", 1, 1);
-  const auto not_implied =
-      run_scene("backfill_wall.toml", "effects_cohesive_not_implied",
-                std::string(kCohesive) + " --set artificial_stress.implied_by_cohesion=false");
-  EXPECT_FALSE(has_effect(not_implied, "artificial_stress"));
-  expect_called_every_step(not_implied, "rigid_wall", 4, 1);
-  const auto listed = run_scene(
-      "backfill_no_wall.toml", "effects_listed",
-      R"(--set 'effects=["gravity","artificial_viscosity","artificial_stress"]')");
-  expect_called_every_step(listed, "artificial_stress", 1, 1);
-}
-
-// A strength-reduction trial asks whether the soil stands, which the artificial stress at
-// ε = 0.5 biases (docs/method.md §6: the vertical cut's factor fell from 1.459 to 1.307, and at
-// F = 1 it crept 17 mm): a trial takes ε from epsilon_in_fos_trial (0.2), and says so.
+// Why the scene calls for the effect `name`, as summary.json says.
 std::string effect_reason(const nlohmann::json& summary, const std::string& name) {
   for (const auto& e : summary[keys::kEffects]) {
     if (e[keys::effect::kName] == name) return e[keys::effect::kReason].get<std::string>();
@@ -102,21 +85,53 @@ std::string effect_reason(const nlohmann::json& summary, const std::string& name
   return "";
 }
 
+TEST(EffectsByScene, ArtificialStressOnlyWithCohesionOrWhenListed) {
+  const auto dry = run_scene("backfill_no_wall.toml", "effects_dry");
+  EXPECT_FALSE(has_term(dry, "artificial_stress"));
+  // A term of the forces pass (soil_pair_passes.cpp), not a pass of its own.
+  const auto cohesive = run_scene("backfill_no_wall.toml", "effects_cohesive", kCohesive);
+  expect_called_every_step(cohesive, "stress_divergence+artificial_viscosity+artificial_stress", 1,
+                           1);
+  EXPECT_FALSE(has_effect(cohesive, "artificial_stress"));
+  const auto not_implied =
+      run_scene("backfill_wall.toml", "effects_cohesive_not_implied",
+                std::string(kCohesive) + " --set artificial_stress.implied_by_cohesion=false");
+  EXPECT_FALSE(has_term(not_implied, "artificial_stress"));
+  expect_called_every_step(not_implied, "rigid_wall", 4, 1);
+  const auto listed =
+      run_scene("backfill_no_wall.toml", "effects_listed",
+                R"(--set 'effects=["gravity","artificial_viscosity","artificial_stress"]')");
+  expect_called_every_step(listed, "stress_divergence+artificial_viscosity+artificial_stress", 1,
+                           1);
+  // Unfused, it is a pass and a timer of its own.
+  const auto unfused = run_scene("backfill_no_wall.toml", "effects_cohesive_unfused",
+                                 std::string(kCohesive) + " --set sph.fused_pair_passes=false");
+  expect_called_every_step(unfused, "artificial_stress", 1, 1);
+  EXPECT_EQ(effect_reason(unfused, "artificial_stress"), "implied by cohesion > 0");
+}
+
+// A strength-reduction trial asks whether the soil stands, which the artificial stress at
+// ε = 0.5 biases (docs/method.md §6: the vertical cut's factor fell from 1.459 to 1.307, and at
+// F = 1 it crept 17 mm): a trial takes ε from epsilon_in_fos_trial (0.2), and says so.
 TEST(EffectsByScene, ArtificialStressInAStrengthReductionTrialTakesItsOwnEpsilon) {
-  const std::string trial = std::string(kCohesive) +
-                            " --set 'fos.monitor=[[2.0, 1.0]]' --set fos.window=0.01";
+  const std::string trial =
+      std::string(kCohesive) + " --set 'fos.monitor=[[2.0, 1.0]]' --set fos.window=0.01";
   const auto implied = run_scene("backfill_no_wall.toml", "effects_cohesive_fos", trial);
   EXPECT_TRUE(has_effect(implied, "strength_reduction"));
-  expect_called_every_step(implied, "artificial_stress", 1, 1);
-  EXPECT_EQ(effect_reason(implied, "artificial_stress"),
-            "implied by cohesion > 0; ε = 0.2, a strength-reduction trial's");
-  const auto chosen =
-      run_scene("backfill_no_wall.toml", "effects_cohesive_fos_epsilon",
-                trial + " --set artificial_stress.epsilon_in_fos_trial=0.5");
-  EXPECT_EQ(effect_reason(chosen, "artificial_stress"),
-            "implied by cohesion > 0; ε = 0.5, a strength-reduction trial's");
+  expect_called_every_step(implied, "stress_divergence+artificial_viscosity+artificial_stress", 1,
+                           1);
+  EXPECT_EQ(effect_reason(implied, "stress_divergence+artificial_viscosity+artificial_stress"),
+            "core; artificial_viscosity listed in effects; artificial_stress implied by cohesion "
+            "> 0; ε = 0.2, a strength-reduction trial's");
+  const auto chosen = run_scene("backfill_no_wall.toml", "effects_cohesive_fos_epsilon",
+                                trial + " --set artificial_stress.epsilon_in_fos_trial=0.5");
+  EXPECT_EQ(effect_reason(chosen, "stress_divergence+artificial_viscosity+artificial_stress"),
+            "core; artificial_viscosity listed in effects; artificial_stress implied by cohesion "
+            "> 0; ε = 0.5, a strength-reduction trial's");
   const auto run = run_scene("backfill_no_wall.toml", "effects_cohesive_run", kCohesive);
-  EXPECT_EQ(effect_reason(run, "artificial_stress"), "implied by cohesion > 0");
+  EXPECT_EQ(effect_reason(run, "stress_divergence+artificial_viscosity+artificial_stress"),
+            "core; artificial_viscosity listed in effects; artificial_stress implied by cohesion "
+            "> 0");
 }
 
 // With sph.fused_pair_passes = false each pair sum, and the stress update, is a pass and a
@@ -129,9 +144,9 @@ TEST(EffectsByScene, UnfusedPassesTimeEachEffectAndAgreeWithTheFusedOnes) {
   const auto fused_dir = testing::scratch_dir("effects_fused");
   const auto unfused_dir = testing::scratch_dir("effects_unfused");
   const auto file = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
-  ASSERT_EQ(run_sphwall("run " + file.string() + " -o " + fused_dir.string() + " --quiet")
-                .exit_code,
-            contract::kOk);
+  ASSERT_EQ(
+      run_sphwall("run " + file.string() + " -o " + fused_dir.string() + " --quiet").exit_code,
+      contract::kOk);
   ASSERT_EQ(run_sphwall("run " + file.string() + " -o " + unfused_dir.string() +
                         " --quiet --set sph.fused_pair_passes=false")
                 .exit_code,
@@ -148,8 +163,7 @@ TEST(EffectsByScene, UnfusedPassesTimeEachEffectAndAgreeWithTheFusedOnes) {
   EXPECT_FALSE(has_effect(read_summary(fused_dir), "stress_update"));
   namespace column = contract::column;
   const auto t = testing::series_dataset(fused_dir / contract::kSeriesHdf5, column::kTime);
-  const auto a =
-      testing::series_dataset(fused_dir / contract::kSeriesHdf5, column::kKineticEnergy);
+  const auto a = testing::series_dataset(fused_dir / contract::kSeriesHdf5, column::kKineticEnergy);
   const auto b =
       testing::series_dataset(unfused_dir / contract::kSeriesHdf5, column::kKineticEnergy);
   ASSERT_EQ(a.size(), b.size());
@@ -178,12 +192,12 @@ TEST(TimersAccountForTheLoop, EveryPhaseTimedWithTheCallsOfItsSteps) {
   const auto n = s["steps"].get<std::size_t>();
   ASSERT_GT(n, 10u);
   const std::vector<std::pair<std::string, std::size_t>> expected = {
-      {"dummy_boundary", n + 1},                          // Prepare, each step and initialise
-      {"continuity+strain_rate+stress_update", n},        // Rates, each step
-      {"stress_divergence+artificial_viscosity", n + 1},  // Forces, each step and initialise
+      {"dummy_boundary", n + 1},                    // Prepare, each step and initialise
+      {"continuity+strain_rate+stress_update", n},  // Rates, each step
+      // Forces, each step and initialise; before the wall, which takes back its dummies' share
+      {"stress_divergence+artificial_viscosity+artificial_stress", n + 1},
       {"gravity", n + 1},
-      {"artificial_stress", n + 1},  // before the wall, which takes back its dummies' share
-      {"rigid_wall", 4 * n + 1},  // Kick, Drift, Forces, Kick; Forces at initialise
+      {"rigid_wall", 4 * n + 1},           // Kick, Drift, Forces, Kick; Forces at initialise
       {"fixed_boundary_load", 3 * n + 1},  // Kick, Forces, Kick; Forces at initialise
       {"neighbour_search", n + 1},
       {"integration", 2 * n + 1},  // the first half kick and drift, the scan after the last

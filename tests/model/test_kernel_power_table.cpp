@@ -1,4 +1,4 @@
-// The table of f^n (src/model/effects/kernel_power_table.*) against std::pow: within its stated
+// The table of f^n (src/model/terms/kernel_power_table.*) against std::pow: within its stated
 // bound 1e-14 · (W(0)/W(Δd))^n (the Hermite error bound Δ⁴/384 · max|g⁗| it sizes N from) plus
 // the rounding of its evaluation ((2n + 4) ulp of that), at 200,001 kernel values of the cubic
 // spline from r = 0 to the edge of its support; std::pow itself for n < 2.
@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/kernel.hpp"
-#include "model/effects/kernel_power_table.hpp"
+#include "model/terms/kernel_power_table.hpp"
 
 namespace sphwall {
 namespace {

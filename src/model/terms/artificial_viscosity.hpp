@@ -42,7 +42,7 @@ class ArtificialViscosity {
           vi_(p_.velocity[i]),
           ci_(p_.sound_speed[i]),
           rhoi_(p_.density[i]) {}
-    void inner(int j, const Vec2& xij, const Vec2& grad) {
+    void inner(int j, std::size_t, const Vec2& xij, const Vec2& grad) {
       const double c = 0.5 * (ci_ + p_.sound_speed[j]);
       const double rho = 0.5 * (rhoi_ + p_.density[j]);
       add(p_.mass[j] * pi(alpha_, beta_, xij, vi_ - p_.velocity[j], c, rho, h_), grad);

@@ -11,9 +11,11 @@ class Continuity {
   class Row {
    public:
     Row(StepContext& ctx, std::size_t i)
-        : p_(ctx.particles), dummy_velocity_(ctx.boundary_pair_velocity), i_(i),
+        : p_(ctx.particles),
+          dummy_velocity_(ctx.boundary_pair_velocity),
+          i_(i),
           vi_(p_.velocity[i]) {}
-    void inner(int j, const Vec2&, const Vec2& grad) {
+    void inner(int j, std::size_t, const Vec2&, const Vec2& grad) {
       rate_ += p_.mass[j] * (vi_ - p_.velocity[j]).dot(grad);
     }
     void boundary(int, std::size_t k, const Vec2&, const Vec2& grad) {

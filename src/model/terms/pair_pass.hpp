@@ -1,14 +1,16 @@
 // The pair sums of one phase in a single loop over the neighbour rows. Each pair sum (a term:
 // continuity, strain rate, stress divergence, artificial viscosity) keeps its formula in its
 // own file and supplies, per soil particle i, a row accumulator with
-//   inner(j, x_ij, ∇W_ij)        for a soil partner j,
+//   inner(j, k, x_ij, ∇W_ij)     for a soil partner j (entry k of the inner rows),
 //   boundary(j, k, x_ij, ∇W_ij)  for a dummy partner j (entry k of the boundary rows); a
 //                                 Forces term returns its share of a_i from that dummy, which
 //                                 the pass records (StepContext::boundary_pair_acceleration)
 //                                 for the body that owns the dummy,
 //   finish()                      to set particle i's rate or acceleration to the sum or add
 //                                 the sum to it (the term's kWrites; effect.hpp, Write),
-// and prepare(ctx) for what it computes once per particle before the loop (σ/ρ², m/ρ).
+// and prepare(ctx) for what it computes once per particle before the loop (σ/ρ², m/ρ, R).
+// A term that reads W_ij (NeighbourRows::value at entry k) says so with
+// kReadsKernelValues = true.
 // The pass forms x_ij and ∇W_ij once a pair for all its terms and streams the neighbour rows
 // once: beyond the cache, each extra pass over the rows costs about as much as its arithmetic.
 // The terms are fixed at compile time (inlined into the loop); which passes a scene gets is
@@ -33,7 +35,7 @@ struct NoPairTerm {
   static constexpr std::string_view kName = "";
   static constexpr Write kWrites = Write::Adds;
   struct Row {
-    void inner(int, const Vec2&, const Vec2&) {}
+    void inner(int, std::size_t, const Vec2&, const Vec2&) {}
     void boundary(int, std::size_t, const Vec2&, const Vec2&) {}
     void finish() {}
   };
@@ -47,6 +49,16 @@ template <class Row>
 inline constexpr bool kRowReacts = !std::is_void_v<decltype(std::declval<Row&>().boundary(
     0, std::size_t{}, std::declval<const Vec2&>(), std::declval<const Vec2&>()))>;
 
+// Whether a term reads the kernel values W_ij (then the rows must hold them).
+template <class Term>
+constexpr bool reads_kernel_values() {
+  if constexpr (requires { Term::kReadsKernelValues; }) {
+    return Term::kReadsKernelValues;
+  } else {
+    return false;
+  }
+}
+
 template <class Row>
 Vec2 boundary_share(Row& row, int j, std::size_t k, const Vec2& xij, const Vec2& grad) {
   if constexpr (kRowReacts<Row>) {
@@ -57,36 +69,43 @@ Vec2 boundary_share(Row& row, int j, std::size_t k, const Vec2& xij, const Vec2&
   }
 }
 
-// One or two terms. The rows are plain local variables of the loop body, so that their sums
-// stay in registers (held in a tuple, the compiler kept some in memory, a store and a load
+// One, two or three terms. The rows are plain local variables of the loop body, so that their
+// sums stay in registers (held in a tuple, the compiler kept some in memory, a store and a load
 // every pair).
-template <class First, class Second = NoPairTerm>
+template <class First, class Second = NoPairTerm, class Third = NoPairTerm>
 class PairPass final : public Effect {
  public:
   // `runs_stress_update`: a Rates pass that calls StepContext::after_rates on its blocks.
-  PairPass(Phase phase, bool runs_stress_update, First first, Second second = {})
+  PairPass(Phase phase, bool runs_stress_update, First first, Second second = {}, Third third = {})
       : phase_(phase),
         runs_stress_update_(phase == Phase::Rates && runs_stress_update),
         first_(std::move(first)),
         second_(std::move(second)),
-        name_(Second::kName.empty()
-                  ? std::string(First::kName)
-                  : std::string(First::kName) + "+" + std::string(Second::kName)) {}
+        third_(std::move(third)),
+        name_(joined_name()) {}
   std::string_view name() const override { return name_; }
   // A term that sets its field never follows one that adds to a field.
   static_assert(First::kWrites == Write::Sets || Second::kWrites == Write::Adds);
+  static_assert(Third::kWrites == Write::Adds);
   Capabilities capabilities() const override {
     return {.phases = {phase_},
             .writes = First::kWrites,
+            .reads_kernel_values = reads_kernel_values<First>() || reads_kernel_values<Second>() ||
+                                   reads_kernel_values<Third>(),
             .runs_in_blocks = phase_ == Phase::Rates,
             .runs_stress_update = runs_stress_update_,
             .writes_dummy_pair_forces = kReacts};
   }
+  // The terms, as built (for tests and measurement).
+  const First& first() const { return first_; }
+  const Second& second() const { return second_; }
+  const Third& third() const { return third_; }
   void rates(StepContext& ctx) override { run(ctx); }
   void forces(StepContext& ctx) override { run(ctx); }
   void begin_blocks(StepContext& ctx) override {
     first_.prepare(ctx);
     second_.prepare(ctx);
+    third_.prepare(ctx);
   }
   void run_block(StepContext& ctx, std::size_t begin, std::size_t end) override {
     const ParticleUpdate* after_rates = runs_stress_update_ ? ctx.after_rates : nullptr;
@@ -112,8 +131,28 @@ class PairPass final : public Effect {
   // The terms' sums over particle i's rows.
   using FirstRow = decltype(std::declval<const First&>().row(std::declval<StepContext&>(), 0));
   using SecondRow = decltype(std::declval<const Second&>().row(std::declval<StepContext&>(), 0));
+  using ThirdRow = decltype(std::declval<const Third&>().row(std::declval<StepContext&>(), 0));
   // Whether the pass adds accelerations from dummies, which their owners take back.
-  static constexpr bool kReacts = kRowReacts<FirstRow> || kRowReacts<SecondRow>;
+  static constexpr bool kReacts =
+      kRowReacts<FirstRow> || kRowReacts<SecondRow> || kRowReacts<ThirdRow>;
+
+  static std::string joined_name() {
+    std::string name(First::kName);
+    for (std::string_view more : {Second::kName, Third::kName}) {
+      if (!more.empty()) name += "+" + std::string(more);
+    }
+    return name;
+  }
+
+  // A later term's share of a_i from dummy entry k, added to what the pass records.
+  template <class Row>
+  static void add_share(Row& row, Vec2& recorded, int j, std::size_t k, const Vec2& xij,
+                        const Vec2& grad) {
+    if constexpr (kRowReacts<Row>)
+      recorded += boundary_share(row, j, k, xij, grad);
+    else
+      row.boundary(j, k, xij, grad);
+  }
 
   void sum_row(StepContext& ctx, std::size_t i) {
     const ParticleSet& p = ctx.particles;
@@ -123,12 +162,16 @@ class PairPass final : public Effect {
       inner.prefetch_row(i + NeighbourRows::kPrefetchAhead);
     auto a = first_.row(ctx, i);
     auto b = second_.row(ctx, i);
+    auto c = third_.row(ctx, i);
     const Vec2 xi = p.position[i];
+    std::size_t entry = inner.begin_index(i);
     for (const auto& e : inner.row(i)) {
       const Vec2 xij = xi - p.position[e.j];
       const Vec2 grad = e.grad(xij);
-      a.inner(e.j, xij, grad);
-      b.inner(e.j, xij, grad);
+      a.inner(e.j, entry, xij, grad);
+      b.inner(e.j, entry, xij, grad);
+      c.inner(e.j, entry, xij, grad);
+      ++entry;
     }
     std::size_t k = boundary.begin_index(i);
     for (const auto& e : boundary.row(i)) {
@@ -144,24 +187,25 @@ class PairPass final : public Effect {
         } else {
           recorded += boundary_share(a, e.j, k, xij, grad);
         }
-        if constexpr (kRowReacts<SecondRow>)
-          recorded += boundary_share(b, e.j, k, xij, grad);
-        else
-          b.boundary(e.j, k, xij, grad);
+        add_share(b, recorded, e.j, k, xij, grad);
+        add_share(c, recorded, e.j, k, xij, grad);
       } else {
         a.boundary(e.j, k, xij, grad);
         b.boundary(e.j, k, xij, grad);
+        c.boundary(e.j, k, xij, grad);
       }
       ++k;
     }
     a.finish();
     b.finish();
+    c.finish();
   }
 
   Phase phase_;
   bool runs_stress_update_;
   First first_;
   Second second_;
+  Third third_;
   std::string name_;
 };
 

@@ -1,5 +1,6 @@
 #include "model/terms/soil_pair_passes.hpp"
 
+#include "model/terms/artificial_stress.hpp"
 #include "model/terms/artificial_viscosity.hpp"
 #include "model/terms/continuity.hpp"
 #include "model/terms/pair_pass.hpp"
@@ -23,14 +24,27 @@ std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reas
     out.push_back(pass(Phase::Rates, false, reason, Continuity{}));
     out.push_back(pass(Phase::Rates, false, reason, StrainRate{}));
     out.push_back(pass(Phase::Forces, false, reason, StressDivergence{}));
-    return out;  // the viscosity, when listed, is a pass of its own (artificial_viscosity.cpp)
+    return out;  // the viscosity and artificial stress are passes of their own then
   }
   out.push_back(pass(Phase::Rates, true, reason, Continuity{}, StrainRate{}));
-  if (scene.has_effect("artificial_viscosity")) {
-    out.push_back(pass(Phase::Forces, false, reason + "; artificial_viscosity listed in effects",
-                       StressDivergence{}, artificial_viscosity(scene)));
+  // The forces pass: the stress divergence, and the viscosity and artificial stress when the
+  // scene calls for them, each named with its reason after the pass's own.
+  const bool viscous = scene.has_effect("artificial_viscosity");
+  const std::optional<std::string> tensile = artificial_stress_reason(scene);
+  std::string forces_reason = reason;
+  if (viscous) forces_reason += "; artificial_viscosity listed in effects";
+  if (tensile) forces_reason += "; artificial_stress " + *tensile;
+  if (viscous && tensile) {
+    out.push_back(pass(Phase::Forces, false, forces_reason, StressDivergence{},
+                       artificial_viscosity(scene), artificial_stress_term(scene)));
+  } else if (viscous) {
+    out.push_back(
+        pass(Phase::Forces, false, forces_reason, StressDivergence{}, artificial_viscosity(scene)));
+  } else if (tensile) {
+    out.push_back(pass(Phase::Forces, false, forces_reason, StressDivergence{},
+                       artificial_stress_term(scene)));
   } else {
-    out.push_back(pass(Phase::Forces, false, reason, StressDivergence{}));
+    out.push_back(pass(Phase::Forces, false, forces_reason, StressDivergence{}));
   }
   return out;
 }
@@ -49,9 +63,13 @@ bool fused_pair_passes(const Scene& scene) {
 
 EffectComponent soil_pair_passes_component() {
   return {.name = "soil_pair_passes",
-          .meaning = "continuity, strain rate and stress divergence of the soil (docs/method.md "
-                     "§3, §4)",
-          .listable = false, .placement = Placement::First, .table = "sph", .declare = declare,
+          .meaning =
+              "continuity, strain rate and stress divergence of the soil (docs/method.md "
+              "§3, §4)",
+          .listable = false,
+          .placement = Placement::First,
+          .table = "sph",
+          .declare = declare,
           .implied = [](const Scene&) -> std::optional<std::string> { return "core"; },
           .build = build};
 }

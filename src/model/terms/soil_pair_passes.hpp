@@ -1,5 +1,6 @@
 // The soil's pair sums (docs/method.md §3–5): the rates pass (continuity and strain rate) and
-// the forces pass (stress divergence, with the artificial viscosity when the scene lists it),
+// the forces pass (stress divergence, with the artificial viscosity when the scene lists it and
+// the artificial stress when it lists it or has cohesion),
 // each one loop over the neighbour rows (pair_pass.hpp). With sph.fused_pair_passes = false
 // every term is a pass and a timer of its own (slower; for timing the terms one by one).
 #pragma once

@@ -19,9 +19,14 @@ class StrainRate {
   class Row {
    public:
     Row(StepContext& ctx, const std::vector<double>& volume, std::size_t i)
-        : p_(ctx.particles), dummy_velocity_(ctx.boundary_pair_velocity), volume_(volume), i_(i),
+        : p_(ctx.particles),
+          dummy_velocity_(ctx.boundary_pair_velocity),
+          volume_(volume),
+          i_(i),
           vi_(p_.velocity[i]) {}
-    void inner(int j, const Vec2&, const Vec2& grad) { add(volume_[j], p_.velocity[j], grad); }
+    void inner(int j, std::size_t, const Vec2&, const Vec2& grad) {
+      add(volume_[j], p_.velocity[j], grad);
+    }
     void boundary(int, std::size_t k, const Vec2&, const Vec2& grad) {
       add(volume_[i_], dummy_velocity_[k], grad);
     }
@@ -52,7 +57,8 @@ class StrainRate {
   void prepare(StepContext& ctx) {
     const ParticleSet& p = ctx.particles;
     volume_.resize(p.soil_count());
-    for_each_particle(p.soil_count(), [&](std::size_t i) { volume_[i] = p.mass[i] / p.density[i]; });
+    for_each_particle(p.soil_count(),
+                      [&](std::size_t i) { volume_[i] = p.mass[i] / p.density[i]; });
   }
   Row row(StepContext& ctx, std::size_t i) const { return Row(ctx, volume_, i); }
 

@@ -20,7 +20,7 @@ class StressDivergence {
    public:
     Row(StepContext& ctx, const std::vector<Mat2>& s, std::size_t i)
         : p_(ctx.particles), s_(s), i_(i), si_(s[i]) {}
-    void inner(int j, const Vec2&, const Vec2& grad) { add(p_.mass[j], s_[j], grad); }
+    void inner(int j, std::size_t, const Vec2&, const Vec2& grad) { add(p_.mass[j], s_[j], grad); }
     // Returns the dummy's share of a_i (pair_pass.hpp: the dummy's owner takes it back).
     Vec2 boundary(int j, std::size_t, const Vec2&, const Vec2& grad) {
       const std::size_t b = static_cast<std::size_t>(j) - p_.soil_count();

@@ -1,16 +1,18 @@
-#include "model/effects/kernel_power_table.hpp"
+#include "model/terms/kernel_power_table.hpp"
 
 #include <algorithm>
 
 namespace sphwall {
 
-KernelPowerTable::KernelPowerTable(double peak_value, double reference_value, double exponent)
+KernelPowerTable::KernelPowerTable(double peak_value, double reference_value, double exponent,
+                                   bool exact)
     : peak_(peak_value),
       reference_(reference_value),
       exponent_(exponent),
+      exact_(exact),
       inverse_peak_(1.0 / peak_value),
       inverse_reference_(1.0 / reference_value) {
-  if (exponent < 2.0) return;
+  if (exact || exponent < 2.0) return;
   const double p = 2.0 * exponent;  // g(t) = A t^p
   const double fourth = p * (p - 1.0) * (p - 2.0) * (p - 3.0);
   // Δ⁴/384 · fourth ≤ kRelativeError.

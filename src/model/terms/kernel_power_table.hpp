@@ -7,7 +7,7 @@
 // and N is chosen for a bound of 1e-14 A (round-off of a pair sum of a few tens of terms; the
 // evaluation's own rounding adds (2n + 4) ulp of A): N = 2,441 intervals (76 KiB) for the
 // default n = 2.55. For n < 2 the fourth derivative is
-// unbounded at t = 0 and the table is not used (std::pow, exact).
+// unbounded at t = 0 and the table is not used (std::pow, exact); nor when built `exact`.
 #pragma once
 
 #include <algorithm>
@@ -24,7 +24,7 @@ class KernelPowerTable {
   static constexpr double kRelativeError = 1e-14;
 
   KernelPowerTable() = default;
-  KernelPowerTable(double peak_value, double reference_value, double exponent);
+  KernelPowerTable(double peak_value, double reference_value, double exponent, bool exact = false);
 
   // f^n at the kernel value w = W(r) (0 ≤ w ≤ W(0)).
   double operator()(double w) const {
@@ -35,16 +35,19 @@ class KernelPowerTable {
     const auto& c = coefficients_[k];
     return c[0] + u * (c[1] + u * (c[2] + u * c[3]));
   }
-  // Whether it interpolates (n ≥ 2) or calls std::pow (exposed for tests).
+  // Whether it interpolates (n ≥ 2, not built `exact`) or calls std::pow (exposed for tests).
   bool tabulated() const { return !coefficients_.empty(); }
   std::size_t intervals() const { return coefficients_.size(); }
   // The table was built for these values (rebuilt when they change).
-  bool built_for(double peak_value, double reference_value, double exponent) const {
-    return peak_ == peak_value && reference_ == reference_value && exponent_ == exponent;
+  bool built_for(double peak_value, double reference_value, double exponent,
+                 bool exact = false) const {
+    return peak_ == peak_value && reference_ == reference_value && exponent_ == exponent &&
+           exact_ == exact;
   }
 
  private:
   double peak_ = 0.0, reference_ = 0.0, exponent_ = 0.0;
+  bool exact_ = false;  // std::pow at every n
   double inverse_peak_ = 0.0, inverse_reference_ = 0.0;
   std::vector<std::array<double, 4>> coefficients_;  // per interval, in u ∈ [0, 1)
 };
