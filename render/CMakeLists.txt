@@ -50,7 +50,6 @@ add_library(sphwall_render STATIC
   osmesa_context.cpp
   partial_file.cpp
   particle_frame.cpp
-  plot_catalogue.cpp
   png_file.cpp
   pvd_collection.cpp
   render_command.cpp
@@ -78,7 +77,10 @@ target_compile_definitions(sphwall_render PRIVATE SPHWALL_FIGURE_FONT="${SPHWALL
 # "contract/run_folder.hpp" (sphwall_contract: a view of src/contract/ alone).
 target_include_directories(sphwall_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphwall_render PUBLIC sphwall_contract)
-target_compile_options(sphwall_render PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
+target_compile_options(sphwall_render PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS}
+                                              -fno-semantic-interposition)
+# Linked into the figures module (src/CMakeLists.txt).
+set_target_properties(sphwall_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # OSMesa comes before VTK so that the core gl* symbols resolve to OSMesa's.
 target_link_libraries(sphwall_render
   PUBLIC PkgConfig::OSMESA ${SPHWALL_RENDER_VTK_MODULES} ${CMAKE_DL_LIBS}

@@ -60,11 +60,4 @@ SeriesTable SeriesTable::read_csv(const std::filesystem::path& csv) {
   return table;
 }
 
-const SeriesColumn* SeriesTable::find(const std::string& name) const {
-  for (const auto& column : columns_) {
-    if (column.name == name) return &column;
-  }
-  return nullptr;
-}
-
 }  // namespace sphwall::render

@@ -19,7 +19,13 @@ class SeriesTable {
   static SeriesTable read_csv(const std::filesystem::path& csv);
 
   // nullptr when the run has no such column (e.g. wall columns of a run without a wall).
-  const SeriesColumn* find(const std::string& name) const;
+  // Inline, as rows(): the reports read a table without linking the renderer.
+  const SeriesColumn* find(const std::string& name) const {
+    for (const auto& column : columns_) {
+      if (column.name == name) return &column;
+    }
+    return nullptr;
+  }
   std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().values.size(); }
 
  private:

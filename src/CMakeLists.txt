@@ -84,25 +84,39 @@ add_custom_command(
           -DOUTPUT=${SPHWALL_EMBEDDED_TEMPLATES} -P ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake
   DEPENDS ${SPHWALL_TEMPLATE_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_templates.cmake
   COMMENT "Embedding report templates")
-sphwall_layer(report RENDER DEPENDS sphwall_studies sphwall_render mstch::mstch)
+# The reports draw through report/figures.hpp (the renderer's module) and see render/'s headers
+# only: they do not link it.
+sphwall_layer(report RENDER DEPENDS sphwall_studies mstch::mstch ${CMAKE_DL_LIBS})
 target_sources(sphwall_report PRIVATE ${SPHWALL_EMBEDDED_TEMPLATES})
 add_dependencies(sphwall_report sphwall_version)
 target_include_directories(sphwall_report PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
-# The command: src/app/ and the GL loader shims, which must live in the executable.
+# The renderer as a module of its own (report/figures.hpp), with the GL loader shims, which
+# must come first in its symbol scope. The command loads it only when it draws.
+add_library(sphwall_figures MODULE figures_module/figures_module.cpp
+                                   ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp)
+sphwall_include_view(figures_module contract report render)
+target_include_directories(sphwall_figures PRIVATE ${CMAKE_BINARY_DIR}/layers/figures_module)
+target_compile_options(sphwall_figures PRIVATE ${SPHWALL_COMPILE_OPTIONS})
+target_link_libraries(sphwall_figures PRIVATE sphwall_render nlohmann_json::nlohmann_json)
+target_link_options(sphwall_figures PRIVATE -Wl,--no-undefined)
+set_target_properties(sphwall_figures PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The command: src/app/ and every layer, without the renderer (figures_module.hpp loads it).
 file(GLOB SPHWALL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-add_executable(sphwall ${SPHWALL_APP_SOURCES} ${PROJECT_SOURCE_DIR}/render/gl_shims.cpp)
+add_executable(sphwall ${SPHWALL_APP_SOURCES})
 sphwall_layers_up_to(app app_visible)
 sphwall_include_view(app ${app_visible} render)
-add_dependencies(sphwall sphwall_version)
+add_dependencies(sphwall sphwall_version sphwall_figures)
 target_include_directories(sphwall PRIVATE ${CMAKE_BINARY_DIR}/layers/app ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(sphwall PRIVATE ${SPHWALL_COMPILE_OPTIONS})
 target_link_libraries(sphwall PRIVATE sphwall_report CLI11::CLI11)
-set_target_properties(sphwall PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
-                                         ENABLE_EXPORTS ON)  # gl_shims.cpp's symbols win
+set_target_properties(sphwall PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Tests and benchmarks see every layer (build/layers/all).
 sphwall_include_view(all ${SPHWALL_LAYER_ORDER} render)
 add_library(sphwall_everything INTERFACE)
 target_include_directories(sphwall_everything INTERFACE ${CMAKE_BINARY_DIR}/layers/all)
-target_link_libraries(sphwall_everything INTERFACE sphwall_report)
+# With the renderer linked in and the module's entry point (figures_module.hpp takes it then).
+target_sources(sphwall_everything INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/figures_module/figures_module.cpp)
+target_link_libraries(sphwall_everything INTERFACE sphwall_report sphwall_render)

@@ -13,6 +13,7 @@
 #include "core/thread_choice.hpp"
 #include "render/compare_command.hpp"
 #include "render/render_command.hpp"
+#include "report/figures_module.hpp"
 #include "version.hpp"
 
 namespace {
@@ -211,7 +212,7 @@ int main(int argc, char** argv) {
       if (!report || (code != kOk && code != kNumericalFailure)) return code;
       render::RenderOptions figures;
       figures.output = run.output;
-      const int rendered = render::render_command(figures);
+      const int rendered = FiguresModule()->render(figures);
       if (rendered != kOk) return code != kOk ? code : rendered;
       const int reported = case_report_command(run.output, run.quiet);
       return code != kOk ? code : reported;
@@ -221,8 +222,8 @@ int main(int argc, char** argv) {
       if (ensemble->count() > 0) study.ensemble = ensemble_runs;
       return study_command(study);
     }
-    if (*render_cmd) return render::render_command(render);
-    if (*compare_cmd) return render::compare_command(compare);
+    if (*render_cmd) return FiguresModule()->render(render);
+    if (*compare_cmd) return FiguresModule()->compare(compare);
     if (*report_cmd) return report_command(report_folder);
     if (*sweep_cmd) return sweep_command(sweep);
     if (*fos_cmd) return fos_command(fos);

@@ -4,13 +4,13 @@
 
 #include <stdexcept>
 
+#include "app/fos_command.hpp"
 #include "app/run_command.hpp"
-#include "render/input_error.hpp"
+#include "app/sweep_command.hpp"
 #include "render/render_command.hpp"
 #include "report/case_report.hpp"
+#include "report/figures_module.hpp"
 #include "report/json_path.hpp"
-#include "app/fos_command.hpp"
-#include "app/sweep_command.hpp"
 
 namespace sphwall {
 
@@ -29,7 +29,7 @@ int case_report_command(const fs::path& run_folder, bool quiet) {
   if (!has_figures(run_folder)) {
     render::RenderOptions figures;
     figures.output = run_folder;
-    const int rendered = render::render_command(figures);
+    const int rendered = FiguresModule()->render(figures);
     if (rendered != kOk) return rendered;
   }
   try {
@@ -64,7 +64,8 @@ int study_report_command(const fs::path& folder) {
       if (code != kOk) return code;
       // The smallest dx of the scene's own settings, whatever order --refine listed them in.
       const double dx = run.value("dx", 0.0);
-      if (variant.value("name", std::string()) == "baseline" && (finest.empty() || dx < finest_dx)) {
+      if (variant.value("name", std::string()) == "baseline" &&
+          (finest.empty() || dx < finest_dx)) {
         finest = run_folder;
         finest_dx = dx;
       }

@@ -13,7 +13,7 @@
 #include "app/study_ensemble.hpp"
 #include "checks/convergence.hpp"
 #include "core/atomic_file.hpp"
-#include "render/study_plot.hpp"
+#include "report/figures_module.hpp"
 #include "studies/study_quantities.hpp"
 
 namespace sphwall {
@@ -65,7 +65,8 @@ std::string dx_folder(double dx) { return fmt::format("dx_{:.6g}", dx); }
 
 std::string folder_name(const std::string& variant) {
   std::string name;
-  for (char c : variant) name += (std::isalnum(static_cast<unsigned char>(c)) || c == '.') ? c : '_';
+  for (char c : variant)
+    name += (std::isalnum(static_cast<unsigned char>(c)) || c == '.') ? c : '_';
   return name;
 }
 
@@ -121,7 +122,9 @@ void write_csv(const json& study, const std::filesystem::path& file) {
   std::string csv =
       "variant,dx,h_over_dx,cfl,kernel,particles,steps,wall_seconds,particle_steps_per_second,"
       "status,quantity,value,error,observed_order,order_method\n";
-  auto num = [](const json& j) { return j.is_number() ? fmt::format("{:.9g}", j.get<double>()) : ""; };
+  auto num = [](const json& j) {
+    return j.is_number() ? fmt::format("{:.9g}", j.get<double>()) : "";
+  };
   for (const auto& variant : study["variants"]) {
     for (const auto& run : variant["runs"]) {
       const std::string head = fmt::format(
@@ -223,8 +226,8 @@ int study_command(const StudyOptions& o) {
     for (double dx : spacings) {
       RunOptions run;
       run.scene = o.scene;
-      run.output = o.output / contract::kStudyRunsFolder / folder_name(variant.name) /
-                   dx_folder(dx);
+      run.output =
+          o.output / contract::kStudyRunsFolder / folder_name(variant.name) / dx_folder(dx);
       run.overrides = o.overrides;
       for (const auto& s : variant.overrides) run.overrides.push_back(s);
       run.overrides.push_back(fmt::format("sph.dx={:.17g}", dx));
@@ -236,18 +239,18 @@ int study_command(const StudyOptions& o) {
       if (code == kBadInput || code == kInternalError) return code;
       // The run's figures under the summary's keys ("particles": its soil particles).
       const json s = read_json(run.output / contract::kSummary);
-      json r = {{"dx", dx},
-                {"run_folder", std::filesystem::relative(run.output, o.output).string()},
-                {summary::kStatus, s.value(summary::kStatus, "missing")},
-                {summary::kHOverDx, s.value(summary::kHOverDx, 0.0)},
-                {summary::kKernel, s.value(summary::kKernel, "")},
-                {"particles",
-                 s[summary::kParticles].value(summary::particles::kSoil, std::size_t{0})},
-                {summary::kSteps, s.value(summary::kSteps, std::size_t{0})},
-                {summary::kWallSeconds, s.value(summary::kWallSeconds, 0.0)},
-                {summary::kLoopSeconds, s.value(summary::kLoopSeconds, 0.0)},
-                {summary::kThreads, s.value(summary::kThreads, 0)},
-                {summary::kParticleStepsPerSecond, s.value(summary::kParticleStepsPerSecond, 0.0)}};
+      json r = {
+          {"dx", dx},
+          {"run_folder", std::filesystem::relative(run.output, o.output).string()},
+          {summary::kStatus, s.value(summary::kStatus, "missing")},
+          {summary::kHOverDx, s.value(summary::kHOverDx, 0.0)},
+          {summary::kKernel, s.value(summary::kKernel, "")},
+          {"particles", s[summary::kParticles].value(summary::particles::kSoil, std::size_t{0})},
+          {summary::kSteps, s.value(summary::kSteps, std::size_t{0})},
+          {summary::kWallSeconds, s.value(summary::kWallSeconds, 0.0)},
+          {summary::kLoopSeconds, s.value(summary::kLoopSeconds, 0.0)},
+          {summary::kThreads, s.value(summary::kThreads, 0)},
+          {summary::kParticleStepsPerSecond, s.value(summary::kParticleStepsPerSecond, 0.0)}};
       r[summary::kCfl] = s.value(summary::kCfl, 0.0);
       json qoi = json::object();
       for (const Quantity& q : study_quantities(s)) {
@@ -281,8 +284,8 @@ int study_command(const StudyOptions& o) {
   write_text_atomically(o.output / contract::kStudyManifest, study.dump(2) + "\n");
   write_csv(study, o.output / contract::kStudyTable);
   if (!primary.empty() && !variants.empty()) {
-    render::plot_error_vs_cost(study, primary,
-                               o.output / contract::kPlotsFolder / contract::kErrorVsCostPlot);
+    FiguresModule()->plot_error_vs_cost(
+        study, primary, o.output / contract::kPlotsFolder / contract::kErrorVsCostPlot);
   }
 
   for (const auto& v : study["variants"]) {
@@ -292,8 +295,8 @@ int study_command(const StudyOptions& o) {
       const json q = r["qoi"].value(primary, json::object());
       fmt::print("  {:>10.4g} {:>10} {:>10.3g} {:>12.4g} {:>12.4g}\n", r["dx"].get<double>(),
                  r["particles"].get<std::size_t>(), r[summary::kWallSeconds].get<double>(),
-                 q.value("value", NAN), q.contains("error") && q["error"].is_number()
-                                            ? q["error"].get<double>() : NAN);
+                 q.value("value", NAN),
+                 q.contains("error") && q["error"].is_number() ? q["error"].get<double>() : NAN);
     }
     const json c = v["convergence"].value(primary, json::object());
     if (c.contains("order") && c["order"].is_number()) {
@@ -304,7 +307,9 @@ int study_command(const StudyOptions& o) {
     }
   }
   if (o.ensemble) print_ensemble(study[contract::study::kEnsemble], quantity_order);
-  fmt::print("study: {}\n", std::filesystem::absolute(o.output / contract::kStudyManifest).lexically_normal().string());
+  fmt::print(
+      "study: {}\n",
+      std::filesystem::absolute(o.output / contract::kStudyManifest).lexically_normal().string());
   return kOk;
 }
 

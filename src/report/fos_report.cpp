@@ -9,10 +9,11 @@
 
 #include "contract/run_folder.hpp"
 #include "core/atomic_file.hpp"
-#include "render/chart_plotter.hpp"
 #include "render/input_error.hpp"
+#include "render/line_chart.hpp"
 #include "render/run_frame_drawing.hpp"
 #include "report/case_report.hpp"
+#include "report/figures_module.hpp"
 #include "report/json_path.hpp"
 #include "report/number_cell.hpp"
 #include "report/templates.hpp"
@@ -223,8 +224,8 @@ mstch::node curve_plot(const std::vector<Trial>& trials, const fs::path& folder)
     chart.y.push_back(y);
   }
   fs::create_directories(folder / contract::kPlotsFolder);
-  render::ChartPlotter(kCurveSize)
-      .plot(chart, folder / contract::kPlotsFolder / contract::kFosCurvePlot);
+  FiguresModule()->plot(chart, kCurveSize,
+                        folder / contract::kPlotsFolder / contract::kFosCurvePlot);
   return mstch::map{{"src", std::string(contract::kPlotsFolder) + "/" + contract::kFosCurvePlot}};
 }
 
@@ -255,8 +256,9 @@ mstch::node failing_frame(const std::vector<Trial>& trials, const fs::path& fold
   }
   // The slip surface (docs/method.md §24): its last frame drawn again in the plastic strain.
   try {
-    render::draw_run_frame(folder / first->folder, render::RunFrameDrawing{},
-                           folder / contract::kPlotsFolder / contract::kFosSlipSurfacePlot);
+    FiguresModule()->draw_run_frame(
+        folder / first->folder, render::RunFrameDrawing{},
+        folder / contract::kPlotsFolder / contract::kFosSlipSurfacePlot);
     out["slip_surface"] = std::string(contract::kPlotsFolder) + "/" + contract::kFosSlipSurfacePlot;
   } catch (const render::InputError&) {
     // A trial folder without frames: the report says so below.

@@ -3,9 +3,10 @@
 #include <algorithm>
 
 #include "contract/run_folder.hpp"
-#include "render/chart_plotter.hpp"
 #include "render/input_error.hpp"
+#include "render/line_chart.hpp"
 #include "render/series_table.hpp"
+#include "report/figures_module.hpp"
 #include "report/json_path.hpp"
 
 namespace sphwall::report {
@@ -25,7 +26,8 @@ struct Overlay {
 };
 
 // One line per variant of `column` against time; false when no variant has the column.
-bool overlay_chart(const std::vector<SweepRun>& runs, const Overlay& o, render::LineChart& chart) {
+bool overlay_chart(const std::vector<SweepRun>& runs, const Overlay& o, render::LineChart& chart,
+                   report::Figures& figures) {
   chart.title = o.title;
   chart.x_title = "t [s]";
   chart.y_title = o.axis;
@@ -34,7 +36,7 @@ bool overlay_chart(const std::vector<SweepRun>& runs, const Overlay& o, render::
     if (run.summary.is_null()) continue;
     render::SeriesTable series;
     try {
-      series = render::SeriesTable::read_csv(run.folder / contract::kSeriesCsv);
+      series = figures.read_series(run.folder / contract::kSeriesCsv);
     } catch (const render::InputError&) {
       continue;
     }
@@ -58,9 +60,9 @@ bool overlay_chart(const std::vector<SweepRun>& runs, const Overlay& o, render::
 struct Trend {
   std::string file;
   std::string title;
-  std::string ours;    // summary key, SI
-  double factor;       // to the plotted unit
-  std::string paper;   // summary key of the published value, in the plotted unit
+  std::string ours;   // summary key, SI
+  double factor;      // to the plotted unit
+  std::string paper;  // summary key of the published value, in the plotted unit
   std::string axis;
 };
 
@@ -111,21 +113,21 @@ std::vector<SweepFigure> write_sweep_plots(const std::vector<SweepRun>& runs,
        keys::path(keys::kPaperComparison, keys::paper::kPaperTiltDeg), "final tilt [deg]"},
   };
   std::vector<SweepFigure> figures;
-  render::ChartPlotter plotter(kSweepPlotSize);
+  const FiguresModule plotter;
   const fs::path plots = sweep_folder / contract::kPlotsFolder;
   fs::create_directories(plots);
   for (const auto& o : overlays) {
     render::LineChart chart;
-    if (!overlay_chart(runs, o, chart)) continue;
-    plotter.plot(chart, plots / o.file);
-    figures.push_back({std::string(contract::kPlotsFolder) + "/" + o.file,
-                       chart.title + ", every variant"});
+    if (!overlay_chart(runs, o, chart, *plotter)) continue;
+    plotter->plot(chart, kSweepPlotSize, plots / o.file);
+    figures.push_back(
+        {std::string(contract::kPlotsFolder) + "/" + o.file, chart.title + ", every variant"});
   }
   if (swept_label.empty()) return figures;
   for (const auto& tr : trends) {
     render::LineChart chart;
     if (!trend_chart(runs, tr, swept_label, chart)) continue;
-    plotter.plot(chart, plots / tr.file);
+    plotter->plot(chart, kSweepPlotSize, plots / tr.file);
     figures.push_back({std::string(contract::kPlotsFolder) + "/" + tr.file,
                        chart.title + (chart.reference.empty() ? "" : ", published values as ◆")});
   }
