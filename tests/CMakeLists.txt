@@ -56,6 +56,7 @@ add_executable(command_tests
   app/test_bad_scenes.cpp
   app/test_restart.cpp
   app/test_threads_option.cpp
+  app/test_figures_module.cpp
   model/test_effects_by_scene.cpp
   model/test_surcharge.cpp
   solver/test_health_checks.cpp
