@@ -4,8 +4,9 @@
 # of the vertical cut, each with `sphwall run` to a shortened end time (below; ALL=1: to the
 # scene's own end), on THREADS threads (default 1: a shared machine). One markdown row per run:
 # the process's wall seconds (time to solution, setup and output included), the step loop's
-# seconds and particle-steps/s (summary.json), the artificial stress's share of the step loop
-# (effects[].seconds / loop_seconds), peak RSS, and a result to compare the builds by
+# seconds and particle-steps/s (summary.json), the share of the step loop of the stress
+# divergence, viscosity and artificial stress together (the forces pass and, in builds before the
+# term joined it, the artificial stress's own pass: effects[].seconds / loop_seconds), peak RSS, and a result to compare the builds by
 # (health.final_max_displacement_m). README "Performance" quotes its figures. ONLY=WORD runs the
 # cases whose scene path contains WORD; END=S runs every case to S seconds.
 #   bench/user_cases.sh OLD/sphwall NEW/sphwall [REPS=2] [THREADS=1]
@@ -26,7 +27,7 @@ RUNS=(
 )
 echo "load average at the start: $(cut -d' ' -f1-3 /proc/loadavg); $(nproc) cores; threads $THREADS"
 echo
-echo "| case | t_end s | build | round | wall s | loop s | particle-steps/s | artificial stress % | peak RSS MB | final max displacement m |"
+echo "| case | t_end s | build | round | wall s | loop s | particle-steps/s | forces pass and artificial stress % | peak RSS MB | final max displacement m |"
 echo "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|"
 for rep in $(seq "$REPS"); do
   for run in "${RUNS[@]}"; do
@@ -46,7 +47,8 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 scene, build, rep, wall, rss = sys.argv[2:7]
 loop = s["loop_seconds"]
-share = sum(e["seconds"] for e in s["effects"] if e["name"] == "artificial_stress") / loop
+share = sum(e["seconds"] for e in s["effects"]
+            if e["name"] == "artificial_stress" or e["name"].startswith("stress_divergence")) / loop
 print(f"| {scene} | {s['simulated_time']:g} | {build} | {rep} | {float(wall):.2f} | {loop:.2f} | "
       f"{s['particle_steps_per_second'] / 1e6:.2f} M | {100 * share:.1f} | "
       f"{int(rss) / 1024:.0f} | {s['health']['final_max_displacement_m']:.6g} |")
