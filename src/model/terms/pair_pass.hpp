@@ -1,6 +1,6 @@
 // The pair sums of one phase in a single loop over the neighbour rows. Each pair sum (a term:
-// continuity, strain rate, stress divergence, artificial viscosity) keeps its formula in its
-// own file and supplies, per soil particle i, a row accumulator with
+// continuity, strain rate, stress divergence, artificial viscosity, artificial stress) keeps its
+// formula in its own file and supplies, per soil particle i, a row accumulator with
 //   inner(j, k, x_ij, ∇W_ij)     for a soil partner j (entry k of the inner rows),
 //   boundary(j, k, x_ij, ∇W_ij)  for a dummy partner j (entry k of the boundary rows); a
 //                                 Forces term returns its share of a_i from that dummy, which
