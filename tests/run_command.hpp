@@ -1,10 +1,11 @@
 // Runs the sphwall executable from a test and captures its exit code and output.
 #pragma once
 
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
 
 namespace sphwall::testing {
 
@@ -13,10 +14,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// `prefix` goes before the executable (e.g. "env -u DISPLAY ").
-inline CommandResult run_sphwall(const std::string& arguments, const std::string& prefix = "") {
-  const std::string command =
-      prefix + std::string(SPHWALL_EXECUTABLE) + " " + arguments + " 2>&1";
+// Runs `executable` with `arguments`; `prefix` goes before it (e.g. "env -u DISPLAY ").
+inline CommandResult run_executable(const std::filesystem::path& executable,
+                                    const std::string& arguments, const std::string& prefix = "") {
+  const std::string command = prefix + executable.string() + " " + arguments + " 2>&1";
   CommandResult result{-1, {}};
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -25,6 +26,11 @@ inline CommandResult run_sphwall(const std::string& arguments, const std::string
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+// The build's sphwall.
+inline CommandResult run_sphwall(const std::string& arguments, const std::string& prefix = "") {
+  return run_executable(SPHWALL_EXECUTABLE, arguments, prefix);
 }
 
 inline std::filesystem::path source_dir() { return SPHWALL_SOURCE_DIR; }

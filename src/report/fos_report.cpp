@@ -9,6 +9,8 @@
 
 #include "contract/run_folder.hpp"
 #include "core/atomic_file.hpp"
+#include "model/terms/artificial_stress.hpp"
+#include "model/terms/soil_pair_passes.hpp"
 #include "render/input_error.hpp"
 #include "render/line_chart.hpp"
 #include "render/run_frame_drawing.hpp"
@@ -112,15 +114,10 @@ mstch::node criterion(const std::vector<Trial>& trials) {
     for (const auto& e : t.summary.value(summary::kEffects, json::array())) {
       const std::string name = e.value(summary::effect::kName, std::string());
       effects += (effects.empty() ? "" : ", ") + name;
-      // Its own pass ("artificial_stress"), or a term of the forces pass, whose reason names
-      // each term's after the pass's own ("…; artificial_stress implied by cohesion > 0; …").
-      const std::string reason = e.value(summary::effect::kReason, std::string());
-      if (name == "artificial_stress") {
-        artificial_stress = reason;
-      } else if (("+" + name + "+").find("+artificial_stress+") != std::string::npos) {
-        const std::string marker = "artificial_stress ";
-        const auto at = reason.find(marker);
-        if (at != std::string::npos) artificial_stress = reason.substr(at + marker.size());
+      // Its own pass, or a term of the forces pass (soil_pair_passes.hpp).
+      if (const auto reason = term_reason(name, e.value(summary::effect::kReason, std::string()),
+                                          ArtificialStress::kName)) {
+        artificial_stress = *reason;
       }
     }
     return mstch::map{

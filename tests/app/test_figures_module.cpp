@@ -4,7 +4,6 @@
 // build is incomplete, not the input).
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -16,18 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-testing::CommandResult run(const fs::path& executable, const std::string& arguments) {
-  const std::string command = executable.string() + " " + arguments + " 2>&1";
-  testing::CommandResult result{-1, {}};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) result.output += buffer;
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
 TEST(FiguresModule, TheCommandRunsWithoutTheRendererAndNamesItWhenItDraws) {
   const fs::path folder = testing::scratch_dir("figures_module/alone");
   fs::create_directories(folder);
@@ -36,10 +23,11 @@ TEST(FiguresModule, TheCommandRunsWithoutTheRendererAndNamesItWhenItDraws) {
   ASSERT_FALSE(fs::exists(folder / "libsphwall_figures.so"));
   const fs::path scene = testing::source_dir() / "tests" / "scenes" / "tiny_block.toml";
   const fs::path out = folder / "run";
-  const auto ran = run(alone, "run " + scene.string() + " -o " + out.string() + " --quiet");
+  const auto ran =
+      testing::run_executable(alone, "run " + scene.string() + " -o " + out.string() + " --quiet");
   ASSERT_EQ(ran.exit_code, contract::kOk) << ran.output;
   EXPECT_TRUE(fs::exists(out / contract::kSummary));
-  const auto drawn = run(alone, "render " + out.string());
+  const auto drawn = testing::run_executable(alone, "render " + out.string());
   EXPECT_EQ(drawn.exit_code, contract::kInternalError) << drawn.output;
   EXPECT_NE(drawn.output.find("cannot load the renderer module " +
                               (folder / "libsphwall_figures.so").string()),

@@ -10,40 +10,21 @@
 #include "model/catalogue.hpp"
 #include "model/particle_builder.hpp"
 #include "model/scene_loader.hpp"
+#include "run_command.hpp"
 
 namespace sphwall {
 namespace {
 
-// Two elastic blocks on a floor: 48 soil particles at dx = 0.05 m.
-const char* kTwoBlocks = R"(
-effects = ["gravity"]
-[domain]
-min = [-0.2, -0.2]
-max = [1.2, 0.6]
-[sph]
-dx = 0.05
-[time]
-end = 0.1
-output_interval = 0.05
-[materials.soil]
-model = "linear_elastic"
-density = 2000.0
-youngs_modulus = 1.0e6
-poisson_ratio = 0.3
-[regions.left]
-material = "soil"
-polygon = [[0.0, 0.0], [0.3, 0.0], [0.3, 0.2], [0.0, 0.2]]
-[regions.right]
-material = "soil"
-polygon = [[0.6, 0.0], [0.9, 0.0], [0.9, 0.2], [0.6, 0.2]]
-[boundaries.floor]
-polyline = [[-0.1, 0.0], [1.0, 0.0]]
-)";
+// Two elastic blocks on a floor: 48 soil particles at dx = 0.05 m (one thrown, which does not
+// move the lattice).
+std::filesystem::path two_blocks() {
+  return testing::source_dir() / "tests" / "scenes" / "two_blocks.toml";
+}
 constexpr double kDx = 0.05;
 
 ParticleSet particles_with(const std::vector<std::string>& overrides) {
   const Catalogue catalogue;
-  const Scene scene = load_scene_text(kTwoBlocks, "inline.toml", overrides, catalogue.parameters());
+  const Scene scene = load_scene(two_blocks(), overrides, catalogue.parameters());
   Bodies bodies;
   return build_particles(scene, catalogue.build_materials(scene), bodies);
 }
@@ -117,8 +98,7 @@ TEST(LatticePerturbation, SameSeedReproducesAnotherSeedDiffers) {
 TEST(LatticePerturbation, BothKeysStandInTheResolvedScene) {
   const Catalogue catalogue;
   const ParameterTable params = catalogue.parameters();
-  const Scene scene =
-      load_scene_text(kTwoBlocks, "inline.toml", {"sph.perturbation_seed=7"}, params);
+  const Scene scene = load_scene(two_blocks(), {"sph.perturbation_seed=7"}, params);
   const std::string resolved = format_resolved_scene(scene.resolved, params);
   EXPECT_NE(resolved.find("position_perturbation = 0.0"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("perturbation_seed = 7"), std::string::npos) << resolved;

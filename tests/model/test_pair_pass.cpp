@@ -19,6 +19,7 @@
 #include "model/terms/artificial_viscosity.hpp"
 #include "model/terms/continuity.hpp"
 #include "model/terms/pair_pass.hpp"
+#include "model/terms/soil_pair_passes.hpp"
 #include "model/terms/strain_rate.hpp"
 #include "model/terms/stress_divergence.hpp"
 #include "run_command.hpp"
@@ -98,10 +99,10 @@ TEST(PairPass, TwoTermsInOnePassAreBitForBitTwoPasses) {
   differing = 0;
   std::size_t nonzero = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    differing += rho_rate[i] == p.density_rate[i] && strain[i] == p.strain_rate[i] &&
-                         spin[i] == p.spin[i]
-                     ? 0
-                     : 1;
+    differing +=
+        rho_rate[i] == p.density_rate[i] && strain[i] == p.strain_rate[i] && spin[i] == p.spin[i]
+            ? 0
+            : 1;
     nonzero += rho_rate[i] != 0.0 && spin[i] != 0.0 ? 1 : 0;
   }
   EXPECT_EQ(differing, 0u);
@@ -183,7 +184,8 @@ TEST(PairPass, RigidMotionHasNoDensityRateNorStrainRate) {
       const double r = dx * std::hypot(a, b), q = r / h;
       if (r == 0.0 || q >= 2.0) continue;
       const double alpha = 15.0 / (7.0 * std::numbers::pi * h * h);
-      const double dw_dq = q < 1.0 ? alpha * (-2.0 * q + 1.5 * q * q) : -0.5 * alpha * (2 - q) * (2 - q);
+      const double dw_dq =
+          q < 1.0 ? alpha * (-2.0 * q + 1.5 * q * q) : -0.5 * alpha * (2 - q) * (2 - q);
       a_xx -= dx * dx * (a * dx) * (a * dx) * dw_dq / h / r;
     }
   }
@@ -197,6 +199,25 @@ TEST(PairPass, RigidMotionHasNoDensityRateNorStrainRate) {
     EXPECT_NEAR(p.spin[i] / -omega, a_xx, 1e-6) << i;
   }
   EXPECT_GT(inside, 150u);
+}
+
+// The reason of each term of a fused pass, read back from the pass's reason as
+// soil_pair_passes.cpp writes it (the artificial stress's own contains "; ").
+TEST(TermReason, EachTermOfAFusedPassGetsItsOwnPart) {
+  const std::string name = "stress_divergence+artificial_viscosity+artificial_stress";
+  const std::string reason =
+      "core; artificial_viscosity listed in effects; artificial_stress implied by cohesion > 0; "
+      "ε = 0.2, a strength-reduction trial's";
+  EXPECT_EQ(term_reason(name, reason, "stress_divergence"), "core");
+  EXPECT_EQ(term_reason(name, reason, "artificial_viscosity"), "listed in effects");
+  EXPECT_EQ(term_reason(name, reason, "artificial_stress"),
+            "implied by cohesion > 0; ε = 0.2, a strength-reduction trial's");
+  EXPECT_EQ(term_reason(name, reason, "gravity"), std::nullopt);
+  EXPECT_EQ(term_reason("artificial_stress", "listed in effects", "artificial_stress"),
+            "listed in effects");
+  EXPECT_EQ(term_reason("stress_divergence+artificial_stress",
+                        "core; artificial_stress listed in effects", "artificial_stress"),
+            "listed in effects");
 }
 
 }  // namespace

@@ -7,42 +7,21 @@
 #include "config/resolved_scene.hpp"
 #include "model/catalogue.hpp"
 #include "model/scene_loader.hpp"
+#include "run_command.hpp"
 #include "solver/simulation.hpp"
 
 namespace sphwall {
 namespace {
 
 // Two blocks of elastic soil side by side on a floor; only the left one is thrown.
-const char* kTwoBlocks = R"(
-effects = ["gravity"]
-[domain]
-min = [-0.2, -0.2]
-max = [1.2, 0.6]
-[sph]
-dx = 0.05
-[time]
-end = 0.1
-output_interval = 0.05
-[materials.soil]
-model = "linear_elastic"
-density = 2000.0
-youngs_modulus = 1.0e6
-poisson_ratio = 0.3
-[regions.thrown]
-material = "soil"
-polygon = [[0.0, 0.0], [0.3, 0.0], [0.3, 0.2], [0.0, 0.2]]
-velocity = [1.5, -0.5]
-[regions.resting]
-material = "soil"
-polygon = [[0.6, 0.0], [0.9, 0.0], [0.9, 0.2], [0.6, 0.2]]
-[boundaries.floor]
-polyline = [[-0.1, 0.0], [1.0, 0.0]]
-)";
+std::filesystem::path two_blocks() {
+  return testing::source_dir() / "tests" / "scenes" / "two_blocks.toml";
+}
 
 TEST(RegionVelocity, EveryParticleOfTheRegionStartsWithIt) {
   const Catalogue catalogue;
   const ParameterTable params = catalogue.parameters();
-  auto sim = make_simulation(load_scene_text(kTwoBlocks, "inline.toml", {}, params), catalogue);
+  auto sim = make_simulation(load_scene(two_blocks(), {}, params), catalogue);
   // The state at t = 0: forces computed, no step taken.
   sim->loop->initialise();
   const auto& names = sim->bodies.names;  // body_id → name (the scene's tables in key order)
@@ -76,7 +55,7 @@ TEST(RegionVelocity, EveryParticleOfTheRegionStartsWithIt) {
 TEST(RegionVelocity, NonFiniteValueIsRefusedAtItsPlace) {
   const ParameterTable params = Catalogue().parameters();
   try {
-    load_scene_text(kTwoBlocks, "inline.toml", {"regions.resting.velocity=[nan, 0.0]"}, params);
+    load_scene(two_blocks(), {"regions.resting.velocity=[nan, 0.0]"}, params);
     FAIL() << "expected a SceneError";
   } catch (const SceneError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
