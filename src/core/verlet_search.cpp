@@ -15,7 +15,8 @@ bool VerletNeighbourSearch::needs_rebuild(const ParticleSet& p) const {
   const std::size_t soil = p.soil_count();
   const long n = static_cast<long>(p.boundary_count());
   double d2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : d2)
+  // A few nanoseconds a dummy: below kLightLoopSerialBelow, on the calling thread (parallel.hpp).
+#pragma omp parallel for schedule(static) reduction(max : d2) if (n >= static_cast<long>(kLightLoopSerialBelow))
   for (long b = 0; b < n; ++b) {
     d2 = std::max(d2, (p.position[soil + b] - boundary_at_rebuild_[b]).squaredNorm());
   }

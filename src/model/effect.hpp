@@ -47,6 +47,11 @@ struct Capabilities {
   // A Rates pass that calls StepContext::after_rates, when set, on every soil particle once
   // its rates are complete (the solver then runs the stress update there).
   bool runs_stress_update = false;
+  // Its Forces work begins with work on each soil particle that reads only that particle's own
+  // state as the stress update left it (e.g. σ_i/ρ_i²): the solver may run that part block by
+  // block right after each block's stress update (begin_preparation_blocks once, then
+  // prepare_block on every block from any thread), and forces() then does the rest.
+  bool prepares_after_stress_update = false;
   // Its Forces work adds pair accelerations from dummies (StepContext::
   // boundary_pair_acceleration), or reads them to load a body or boundary that owns dummies.
   // The solver runs every writer before any reader.
@@ -77,6 +82,9 @@ class Effect {
   // once, serially, then run_block on blocks [begin, end) from any thread.
   virtual void begin_blocks(StepContext&) {}
   virtual void run_block(StepContext&, std::size_t /*begin*/, std::size_t /*end*/) {}
+  // The Forces work's preparation block by block (Capabilities::prepares_after_stress_update).
+  virtual void begin_preparation_blocks(StepContext&) {}
+  virtual void prepare_block(StepContext&, std::size_t /*begin*/, std::size_t /*end*/) {}
 
   // The largest time step, in s, at which this effect's own dynamics stay stable and resolved
   // in the state `ctx` shows (its time; its dt is the step that led there, 0 before the

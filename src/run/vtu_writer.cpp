@@ -74,6 +74,7 @@ void write_vtu(const std::filesystem::path& path, const ParticleSet& p, double t
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     vtkNew<vtkZLibDataCompressor> compressor;
+    compressor->SetCompressionLevel(1);
     writer->SetCompressor(compressor);
     if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + tmp.string());
   });

@@ -169,27 +169,37 @@ void TimeLoop::rebuild_if_needed() {
   }
 }
 
-// The rows are refreshed, and the Prepare and Rates phases run, block by block: each block's
-// rows are read by its phases right after they were written, from the cache. Every stage
-// writes only its block's rows, rates and stress, so the blocks can go in any order and the
-// results are those of the phases one after the other. Each thread clocks its stages; the
-// wall time of the blocks is shared among the stages' timers as the threads' time was.
+// The rows are refreshed, the Prepare and Rates phases run, and the Forces effects prepare
+// what they read of each particle's own updated state, block by block: each block's rows are
+// read by its phases right after they were written, and its stress right after its update,
+// from the cache. Every stage writes only its block's rows, rates, stress and the per-particle
+// values of its own effect, so the blocks can go in any order and the results are those of
+// the phases one after the other. Each thread clocks its stages; the wall time of the blocks
+// is shared among the stages' timers as the threads' time was.
 void TimeLoop::refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate& update) {
   using Clock = std::chrono::steady_clock;
   std::vector<std::size_t> stage_timer{neighbour_timer_};
   std::vector<Effect*> stage_effect{nullptr};
   std::vector<StepContext> stage_context{ctx};
-  for (const Phase phase : {Phase::Prepare, Phase::Rates}) {
+  std::vector<bool> stage_prepares_forces{false};
+  for (const Phase phase : {Phase::Prepare, Phase::Rates, Phase::Forces}) {
     for (std::size_t k = 0; k < effects_.size(); ++k) {
       Effect& e = *effects_[k].effect;
       if (!capabilities_[k].uses(phase)) continue;
+      const bool forces = phase == Phase::Forces;
+      if (forces && !capabilities_[k].prepares_after_stress_update) continue;
       const auto start = Clock::now();
-      e.begin_blocks(ctx);
+      if (forces) {
+        e.begin_preparation_blocks(ctx);
+      } else {
+        e.begin_blocks(ctx);
+      }
       timers_[k].seconds += std::chrono::duration<double>(Clock::now() - start).count();
       stage_timer.push_back(k);
       stage_effect.push_back(&e);
       stage_context.push_back(ctx);
       stage_context.back().after_rates = k == stress_update_effect_ ? &update : nullptr;
+      stage_prepares_forces.push_back(forces);
     }
   }
   const std::size_t stages = stage_timer.size();
@@ -207,7 +217,11 @@ void TimeLoop::refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate&
       auto t = Clock::now();
       search_.refresh_block(particles_, *kernel_, neighbours_, begin, end);
       for (std::size_t s = 0; s < stages; ++s) {
-        if (s > 0) stage_effect[s]->run_block(stage_context[s], begin, end);
+        if (stage_prepares_forces[s]) {
+          stage_effect[s]->prepare_block(stage_context[s], begin, end);
+        } else if (s > 0) {
+          stage_effect[s]->run_block(stage_context[s], begin, end);
+        }
         const auto now = Clock::now();
         mine[s] += std::chrono::duration<double>(now - t).count();
         t = now;
@@ -222,7 +236,8 @@ void TimeLoop::refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate&
   for (std::size_t s = 0; s < stages; ++s) {
     PhaseTimer& timer = timers_[stage_timer[s]];
     timer.seconds += threads_total > 0.0 ? wall * thread_seconds[s] / threads_total : 0.0;
-    if (s > 0) ++timer.calls;  // the neighbour search counted its call already
+    // The neighbour search counted its call already, and a Forces effect counts its own.
+    if (s > 0 && !stage_prepares_forces[s]) ++timer.calls;
   }
 }
 

@@ -27,6 +27,7 @@ class PhaseByPhase final : public Effect {
     Capabilities c = inner_->capabilities();
     c.runs_in_blocks = false;
     c.runs_stress_update = false;
+    c.prepares_after_stress_update = false;
     return c;
   }
   void kick(StepContext& ctx, double half_dt) override { inner_->kick(ctx, half_dt); }

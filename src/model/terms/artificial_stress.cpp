@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/parallel.hpp"
 #include "model/component.hpp"
 #include "model/effects/dummy_boundary.hpp"
 #include "model/effects/strength_reduction.hpp"
@@ -45,23 +44,29 @@ bool clearly_compressive(const Mat2& s) {
 
 }  // namespace
 
-void ArtificialStress::prepare(StepContext& ctx) {
-  const ParticleSet& p = ctx.particles;
-  r_.resize(p.soil_count());
-  tensile_.resize(p.soil_count());
-  // A skipped pair's term is m_j f^n (0 + 0)·∇W = ±0, and a + (±0) = a: the skips change no
-  // bit of the reference's sums (over_every_pair).
-  for_each_particle(p.soil_count(), [&](std::size_t i) {
-    const Mat2& sigma = p.stress[i].plane;
-    const bool skip = !every_pair_ && clearly_compressive(sigma);
-    r_[i] = skip ? Mat2::Zero() : artificial_stress(sigma, p.density[i]);
-    tensile_[i] = every_pair_ || r_[i] != Mat2::Zero();
-  });
-  any_tensile_ = std::find(tensile_.begin(), tensile_.end(), 1) != tensile_.end();
+void ArtificialStress::begin_prepare(StepContext& ctx) {
+  r_.resize(ctx.particles.soil_count());
+  tensile_.resize(ctx.particles.soil_count());
   const double peak = ctx.kernel.value(0.0);
   if (!power_.built_for(peak, reference_, exponent_, every_pair_)) {
     power_ = KernelPowerTable(peak, reference_, exponent_, every_pair_);
   }
+}
+
+// A skipped pair's term is m_j f^n (0 + 0)·∇W = ±0, and a + (±0) = a: the skips change no bit
+// of the reference's sums (over_every_pair).
+void ArtificialStress::prepare_particles(StepContext& ctx, std::size_t begin, std::size_t end) {
+  const ParticleSet& p = ctx.particles;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Mat2& sigma = p.stress[i].plane;
+    const bool skip = !every_pair_ && clearly_compressive(sigma);
+    r_[i] = skip ? Mat2::Zero() : artificial_stress(sigma, p.density[i]);
+    tensile_[i] = every_pair_ || r_[i] != Mat2::Zero();
+  }
+}
+
+void ArtificialStress::end_prepare(StepContext&) {
+  any_tensile_ = std::find(tensile_.begin(), tensile_.end(), 1) != tensile_.end();
 }
 
 std::size_t ArtificialStress::tensile_count() const {

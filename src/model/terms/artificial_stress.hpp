@@ -75,9 +75,11 @@ class ArtificialStress {
     double ax_ = 0.0, ay_ = 0.0;
   };
 
-  // R_i and whether it is non-zero for every soil particle, and the table of f^n (built at the
-  // first call, W(0) from the step's kernel).
-  void prepare(StepContext& ctx);
+  // R_i and whether it is non-zero for every soil particle (pair_pass.hpp: the prepare
+  // functions); the table of f^n is built at the first call, W(0) from the step's kernel.
+  void begin_prepare(StepContext& ctx);
+  void prepare_particles(StepContext& ctx, std::size_t begin, std::size_t end);
+  void end_prepare(StepContext& ctx);
   Row row(StepContext& ctx, std::size_t i) const { return Row(ctx, *this, i); }
 
   // Its timer name, whether it adds to the field, and that it reads W_ij (pair_pass.hpp).
@@ -95,7 +97,7 @@ class ArtificialStress {
 
   // R_i for one stress state (exposed for tests), paper eqs. 12–16.
   Mat2 artificial_stress(const Mat2& sigma, double density) const;
-  // Particles with a non-zero R in the last prepare() (exposed for tests and measurement).
+  // Particles with a non-zero R in the last prepare (exposed for tests and measurement).
   std::size_t tensile_count() const;
 
  private:

@@ -70,7 +70,6 @@ class ArtificialViscosity {
     double ax_ = 0.0, ay_ = 0.0;
   };
 
-  void prepare(StepContext&) {}
   Row row(StepContext& ctx, std::size_t i) const { return Row(ctx, *this, i); }
 
   // Its timer name, and whether its finish() sets the field or adds to it (effect.hpp, Write).

@@ -31,7 +31,6 @@ class Continuity {
     double rate_ = 0.0;
   };
 
-  void prepare(StepContext&) {}
   Row row(StepContext& ctx, std::size_t i) const { return Row(ctx, i); }
   // Its timer name, and whether its finish() sets the field or adds to it (effect.hpp, Write).
   static constexpr std::string_view kName = "continuity";

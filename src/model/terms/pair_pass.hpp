@@ -8,7 +8,13 @@
 //                                 for the body that owns the dummy,
 //   finish()                      to set particle i's rate or acceleration to the sum or add
 //                                 the sum to it (the term's kWrites; effect.hpp, Write),
-// and prepare(ctx) for what it computes once per particle before the loop (σ/ρ², m/ρ, R).
+// and, for what it computes once per particle before the loop (σ/ρ², m/ρ, R), those it needs of
+//   begin_prepare(ctx)                     once, serially (sizes, tables),
+//   prepare_particles(ctx, begin, end)     on the soil particles [begin, end), from any thread,
+//   end_prepare(ctx)                       once, serially, after every particle.
+// A forces pass's preparation reads only each particle's own state, so the solver may run it in
+// its rates pipeline, block by block right after the block's stress update, while σ and ρ are
+// in cache (Capabilities::prepares_after_stress_update); otherwise the pass runs it itself.
 // A term that reads W_ij (NeighbourRows::value at entry k) says so with
 // kReadsKernelValues = true.
 // The pass forms x_ij and ∇W_ij once a pair for all its terms and streams the neighbour rows
@@ -39,7 +45,6 @@ struct NoPairTerm {
     void boundary(int, std::size_t, const Vec2&, const Vec2&) {}
     void finish() {}
   };
-  void prepare(StepContext&) {}
   Row row(StepContext&, std::size_t) const { return {}; }
 };
 
@@ -57,6 +62,25 @@ constexpr bool reads_kernel_values() {
   } else {
     return false;
   }
+}
+
+template <class Term>
+void begin_prepare(Term& term, StepContext& ctx) {
+  if constexpr (requires { term.begin_prepare(ctx); }) term.begin_prepare(ctx);
+}
+template <class Term>
+void prepare_particles(Term& term, StepContext& ctx, std::size_t begin, std::size_t end) {
+  if constexpr (requires { term.prepare_particles(ctx, begin, end); }) {
+    term.prepare_particles(ctx, begin, end);
+  }
+}
+template <class Term>
+void end_prepare(Term& term, StepContext& ctx) {
+  if constexpr (requires { term.end_prepare(ctx); }) term.end_prepare(ctx);
+}
+template <class Term>
+constexpr bool prepares_particles() {
+  return requires(Term& t, StepContext& ctx) { t.prepare_particles(ctx, 0, 0); };
 }
 
 template <class Row>
@@ -94,6 +118,7 @@ class PairPass final : public Effect {
                                    reads_kernel_values<Third>(),
             .runs_in_blocks = phase_ == Phase::Rates,
             .runs_stress_update = runs_stress_update_,
+            .prepares_after_stress_update = phase_ == Phase::Forces && kPreparesParticles,
             .writes_dummy_pair_forces = kReacts};
   }
   // The terms, as built (for tests and measurement).
@@ -102,10 +127,17 @@ class PairPass final : public Effect {
   const Third& third() const { return third_; }
   void rates(StepContext& ctx) override { run(ctx); }
   void forces(StepContext& ctx) override { run(ctx); }
-  void begin_blocks(StepContext& ctx) override {
-    first_.prepare(ctx);
-    second_.prepare(ctx);
-    third_.prepare(ctx);
+  void begin_blocks(StepContext& ctx) override { prepare_terms(ctx); }
+  void begin_preparation_blocks(StepContext& ctx) override {
+    begin_prepare(first_, ctx);
+    begin_prepare(second_, ctx);
+    begin_prepare(third_, ctx);
+    prepared_in_blocks_ = true;
+  }
+  void prepare_block(StepContext& ctx, std::size_t begin, std::size_t end) override {
+    prepare_particles(first_, ctx, begin, end);
+    prepare_particles(second_, ctx, begin, end);
+    prepare_particles(third_, ctx, begin, end);
   }
   void run_block(StepContext& ctx, std::size_t begin, std::size_t end) override {
     const ParticleUpdate* after_rates = runs_stress_update_ ? ctx.after_rates : nullptr;
@@ -122,8 +154,32 @@ class PairPass final : public Effect {
   // Particles a block of the update after the rates: it finds them in the first-level cache.
   static constexpr std::size_t kUpdateBlock = 64;
 
+  static constexpr bool kPreparesParticles =
+      prepares_particles<First>() || prepares_particles<Second>() || prepares_particles<Third>();
+
+  // Every term's preparation, its particles in one parallel loop.
+  void prepare_terms(StepContext& ctx) {
+    begin_preparation_blocks(ctx);
+    if constexpr (kPreparesParticles) {
+      for_each_block(ctx.particles.soil_count(), kUpdateBlock,
+                     [&](std::size_t begin, std::size_t end) { prepare_block(ctx, begin, end); });
+    }
+    finish_preparation(ctx);
+  }
+  void finish_preparation(StepContext& ctx) {
+    end_prepare(first_, ctx);
+    end_prepare(second_, ctx);
+    end_prepare(third_, ctx);
+    prepared_in_blocks_ = false;
+  }
+
   void run(StepContext& ctx) {
-    begin_blocks(ctx);
+    // Prepared in the solver's rates pipeline (begin_preparation_blocks, prepare_block), or now.
+    if (prepared_in_blocks_) {
+      finish_preparation(ctx);
+    } else {
+      prepare_terms(ctx);
+    }
     for_each_block(ctx.particles.soil_count(), kUpdateBlock,
                    [&](std::size_t begin, std::size_t end) { run_block(ctx, begin, end); });
   }
@@ -207,6 +263,7 @@ class PairPass final : public Effect {
   Second second_;
   Third third_;
   std::string name_;
+  bool prepared_in_blocks_ = false;  // begin_preparation_blocks ran, finish_preparation not yet
 };
 
 }  // namespace sphwall

@@ -7,7 +7,6 @@
 
 #include <vector>
 
-#include "core/parallel.hpp"
 #include "model/effect.hpp"
 
 namespace sphwall {
@@ -53,12 +52,11 @@ class StrainRate {
     double lxx_ = 0.0, lxy_ = 0.0, lyx_ = 0.0, lyy_ = 0.0;
   };
 
-  // m_i/ρ_i once per particle rather than once per pair.
-  void prepare(StepContext& ctx) {
+  // m_i/ρ_i once per particle rather than once per pair (pair_pass.hpp: the prepare functions).
+  void begin_prepare(StepContext& ctx) { volume_.resize(ctx.particles.soil_count()); }
+  void prepare_particles(StepContext& ctx, std::size_t begin, std::size_t end) {
     const ParticleSet& p = ctx.particles;
-    volume_.resize(p.soil_count());
-    for_each_particle(p.soil_count(),
-                      [&](std::size_t i) { volume_[i] = p.mass[i] / p.density[i]; });
+    for (std::size_t i = begin; i < end; ++i) volume_[i] = p.mass[i] / p.density[i];
   }
   Row row(StepContext& ctx, std::size_t i) const { return Row(ctx, volume_, i); }
 

@@ -7,7 +7,6 @@
 
 #include <vector>
 
-#include "core/parallel.hpp"
 #include "model/effect.hpp"
 #include "model/effects/dummy_boundary.hpp"
 
@@ -46,13 +45,13 @@ class StressDivergence {
     double ax_ = 0.0, ay_ = 0.0;
   };
 
-  // σ/ρ² once per particle rather than once per pair.
-  void prepare(StepContext& ctx) {
+  // σ/ρ² once per particle rather than once per pair (pair_pass.hpp: the prepare functions).
+  void begin_prepare(StepContext& ctx) { stress_over_density2_.resize(ctx.particles.soil_count()); }
+  void prepare_particles(StepContext& ctx, std::size_t begin, std::size_t end) {
     const ParticleSet& p = ctx.particles;
-    stress_over_density2_.resize(p.soil_count());
-    for_each_particle(p.soil_count(), [&](std::size_t i) {
+    for (std::size_t i = begin; i < end; ++i) {
       stress_over_density2_[i] = p.stress[i].plane / (p.density[i] * p.density[i]);
-    });
+    }
   }
   Row row(StepContext& ctx, std::size_t i) const { return Row(ctx, stress_over_density2_, i); }
 
