@@ -7,6 +7,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
 scene="$root/cases/paper/ramp_3g.toml"
 out="$root/out/default"
-"$root/build/sphwall" study "$scene" --refine 0.4,0.2,0.1 --ensemble 3 -o "$out"
+"$root/build/sphwall" study "$scene" --refine 0.4,0.2,0.1 --ensemble 3 --jobs 2 -o "$out"
 "$root/build/sphwall" report "$out"
 echo "default case finished; open its report: $out/runs/baseline/dx_0.1/report.html"

@@ -108,9 +108,15 @@ int main(int argc, char** argv) {
                         "also run the refinement with a setting changed: key=v1,v2 (h_over_dx, "
                         "cfl, kernel or any dotted key)");
   study_cmd->add_option("--set", study.overrides, "override a scene value in every run");
+  study_cmd
+      ->add_option("--jobs", study.jobs,
+                   "runs at a time (default 1, in this process; more: each a `sphwall run` "
+                   "process, its output in DIR/logs/)")
+      ->check(CLI::Range(1, 1024));
   add_threads_option(*study_cmd, study.threads,
-                     "OpenMP threads of each run: auto (default: the cores idle at its start) or "
-                     "N");
+                     "OpenMP threads of each run: auto (default: with one job the cores idle at "
+                     "its start, with more the cores shared out over the jobs) or N (jobs × N "
+                     "never above the cores)");
   study_cmd->add_flag("--quiet", study.quiet, "no progress lines");
 
   std::filesystem::path check_scene;

@@ -304,6 +304,18 @@ int check_command(const std::filesystem::path& scene_file,
   }
 }
 
+int check_run(const RunOptions& options) {
+  const Catalogue catalogue;
+  try {
+    make_simulation(load_scene(options.scene, options.overrides, catalogue.parameters()),
+                    catalogue);
+    return kOk;
+  } catch (const SceneError& e) {
+    print_diagnostics(e);
+    return kBadInput;
+  }
+}
+
 int run_command(const RunOptions& options) {
   return options.resume.empty() ? fresh_run(options) : resume_run(options);
 }

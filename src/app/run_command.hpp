@@ -23,6 +23,9 @@ struct RunOptions {
 };
 
 int run_command(const RunOptions& options);
+// Builds a fresh run's simulation as run_command would, and runs and writes nothing: kOk, or
+// kBadInput with the scene's diagnostics on stderr.
+int check_run(const RunOptions& options);
 // Validates the scene; prints it resolved, or with `limit_equilibrium` the design checks of each
 // wall as JSON (a list, one object per wall, as summary.json's design_checks).
 int check_command(const std::filesystem::path& scene, const std::vector<std::string>& overrides,

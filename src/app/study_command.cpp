@@ -11,6 +11,7 @@
 
 #include "app/run_command.hpp"
 #include "app/study_ensemble.hpp"
+#include "app/study_runs.hpp"
 #include "checks/convergence.hpp"
 #include "core/atomic_file.hpp"
 #include "report/figures_module.hpp"
@@ -143,6 +144,18 @@ void write_csv(const json& study, const std::filesystem::path& file) {
   write_text_atomically(file, csv);
 }
 
+// The run of one variant at one spacing: STUDY/runs/VARIANT/dx_DX.
+StudyRun refinement_run(const StudyOptions& o, const Variant& variant, double dx) {
+  StudyRun run{.folder = (std::filesystem::path(contract::kStudyRunsFolder) /
+                          folder_name(variant.name) / dx_folder(dx))
+                             .generic_string(),
+               .overrides = o.overrides,
+               .label = fmt::format("{} dx = {:g} m", variant.name, dx)};
+  for (const auto& s : variant.overrides) run.overrides.push_back(s);
+  run.overrides.push_back(fmt::format("sph.dx={:.17g}", dx));
+  return run;
+}
+
 // The spacings of --refine, or an error message.
 bool parse_refine(const std::string& refine, std::vector<double>& spacings, std::string& error) {
   for (const std::string& item : split(refine, ',')) {
@@ -216,32 +229,35 @@ int study_command(const StudyOptions& o) {
     }
   }
 
+  // Every run first (the ensemble at the refinement's finest spacing, or the scene's own),
+  // then the study from their summaries.
+  std::vector<StudyRun> runs;
+  for (const Variant& variant : variants) {
+    for (double dx : spacings) runs.push_back(refinement_run(o, variant, dx));
+  }
+  std::optional<double> ensemble_dx;
+  if (!spacings.empty()) ensemble_dx = *std::min_element(spacings.begin(), spacings.end());
+  if (o.ensemble) {
+    for (StudyRun& r : ensemble_runs(o, ensemble_dx)) runs.push_back(std::move(r));
+  }
+  int jobs = 1;
+  if (const int code = run_study_runs(o, runs, jobs); code != kOk) return code;
+
   json study = {{"scene", o.scene.string()},
                 {"refine", spacings},
                 {"overrides", o.overrides},
+                {"jobs", jobs},
                 {"variants", json::array()}};
   std::vector<std::string> quantity_order;  // as study_quantities lists them
   for (const Variant& variant : variants) {
     json v = {{"name", variant.name}, {"overrides", variant.overrides}, {"runs", json::array()}};
     for (double dx : spacings) {
-      RunOptions run;
-      run.scene = o.scene;
-      run.output =
-          o.output / contract::kStudyRunsFolder / folder_name(variant.name) / dx_folder(dx);
-      run.overrides = o.overrides;
-      for (const auto& s : variant.overrides) run.overrides.push_back(s);
-      run.overrides.push_back(fmt::format("sph.dx={:.17g}", dx));
-      run.threads = o.threads;
-      run.overwrite = true;
-      run.quiet = true;
-      if (!o.quiet) fmt::print(stderr, "study: {} dx = {:g} m\n", variant.name, dx);
-      const int code = run_command(run);
-      if (code == kBadInput || code == kInternalError) return code;
+      const std::string folder = refinement_run(o, variant, dx).folder;
       // The run's figures under the summary's keys ("particles": its soil particles).
-      const json s = read_json(run.output / contract::kSummary);
+      const json s = read_json(o.output / folder / contract::kSummary);
       json r = {
           {"dx", dx},
-          {"run_folder", std::filesystem::relative(run.output, o.output).string()},
+          {"run_folder", folder},
           {summary::kStatus, s.value(summary::kStatus, "missing")},
           {summary::kHOverDx, s.value(summary::kHOverDx, 0.0)},
           {summary::kKernel, s.value(summary::kKernel, "")},
@@ -267,12 +283,8 @@ int study_command(const StudyOptions& o) {
     study["variants"].push_back(v);
   }
   if (o.ensemble) {
-    // At the finest spacing of the refinement, or the scene's own.
-    std::optional<double> dx;
-    if (!spacings.empty()) dx = *std::min_element(spacings.begin(), spacings.end());
     json block;
-    const int code = run_ensemble(o, dx, block, quantity_order);
-    if (code != kOk) return code;
+    collect_ensemble(o, ensemble_dx, block, quantity_order);
     study[contract::study::kEnsemble] = block;
   }
   // The quantity the plot and the summary lead with: the first one the case records.

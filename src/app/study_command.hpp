@@ -1,4 +1,5 @@
 // sphwall study SCENE --refine dx1,dx2,dx3 [-o DIR] [--vary key=v1,v2,...]... [--set k=v]...
+//   [--jobs N] [--threads T]
 // sphwall study SCENE --ensemble N [--perturbation A] [--refine ...] [-o DIR] [--set k=v]...
 // What accuracy costs in time: the scene run at several resolutions (each a normal run folder
 // under DIR/runs/), once with the scene's own settings and once for every varied setting; the
@@ -8,7 +9,8 @@
 // error against wall time in DIR/plots/error_vs_cost.png. With --ensemble, N runs more at the
 // finest dx (the scene's own without --refine), seeds 1..N of the lattice perturbation, under
 // DIR/ensemble/seed_K/, and the spread of each quantity over them in study.json's "ensemble"
-// (app/study_ensemble.hpp).
+// (app/study_ensemble.hpp). With --jobs N the runs go N at a time, each a `sphwall run`
+// process (app/study_runs.hpp): the same runs, the same results.
 #pragma once
 
 #include <filesystem>
@@ -26,7 +28,8 @@ struct StudyOptions {
   double perturbation = 1e-9;       // the ensemble's sph.position_perturbation (relative to dx)
   std::vector<std::string> vary;    // "key=v1,v2" (short keys: h_over_dx, cfl, kernel)
   std::vector<std::string> overrides;
-  int threads = 0;
+  int threads = 0;  // per run; 0: auto (one run at a time) or the cores shared out (--jobs)
+  int jobs = 1;     // runs at a time: 1 in this process, more as `sphwall run` processes
   bool quiet = false;
 };
 

@@ -7,7 +7,8 @@
 #include <fstream>
 #include <map>
 
-#include "app/run_command.hpp"
+#include "contract/run_folder.hpp"
+#include "contract/study_manifest_keys.hpp"
 #include "studies/ensemble_statistics.hpp"
 #include "studies/study_quantities.hpp"
 
@@ -26,8 +27,24 @@ json read_json(const std::filesystem::path& file) {
 
 }  // namespace
 
-int run_ensemble(const StudyOptions& o, std::optional<double> dx, json& block,
-                 std::vector<std::string>& quantity_order) {
+std::vector<StudyRun> ensemble_runs(const StudyOptions& o, std::optional<double> dx) {
+  std::vector<StudyRun> runs;
+  for (int seed = 1; seed <= *o.ensemble; ++seed) {
+    StudyRun run{.folder = (std::filesystem::path(contract::kEnsembleFolder) /
+                            contract::ensemble_seed_folder(seed))
+                               .generic_string(),
+                 .overrides = o.overrides,
+                 .label = fmt::format("ensemble seed {} of {}", seed, *o.ensemble)};
+    if (dx) run.overrides.push_back(fmt::format("sph.dx={:.17g}", *dx));
+    run.overrides.push_back(fmt::format("sph.position_perturbation={:.17g}", o.perturbation));
+    run.overrides.push_back(fmt::format("sph.perturbation_seed={}", seed));
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+void collect_ensemble(const StudyOptions& o, std::optional<double> dx, json& block,
+                      std::vector<std::string>& quantity_order) {
   const int count = *o.ensemble;
   block = {{keys::kDx, dx ? json(*dx) : json(nullptr)},
            {keys::kAmplitude, o.perturbation},
@@ -36,21 +53,10 @@ int run_ensemble(const StudyOptions& o, std::optional<double> dx, json& block,
            {keys::kThreshold, keys::kReproducibleSpread},
            {keys::kRuns, json::array()}};
   std::map<std::string, std::vector<double>> values;  // quantity → its value in each run
+  const std::vector<StudyRun> runs = ensemble_runs(o, dx);
   for (int seed = 1; seed <= count; ++seed) {
-    RunOptions run;
-    run.scene = o.scene;
-    run.output = o.output / contract::kEnsembleFolder / contract::ensemble_seed_folder(seed);
-    run.overrides = o.overrides;
-    if (dx) run.overrides.push_back(fmt::format("sph.dx={:.17g}", *dx));
-    run.overrides.push_back(fmt::format("sph.position_perturbation={:.17g}", o.perturbation));
-    run.overrides.push_back(fmt::format("sph.perturbation_seed={}", seed));
-    run.threads = o.threads;
-    run.overwrite = true;
-    run.quiet = true;
-    if (!o.quiet) fmt::print(stderr, "study: ensemble seed {} of {}\n", seed, count);
-    const int code = run_command(run);
-    if (code == kBadInput || code == kInternalError) return code;
-    const json s = read_json(run.output / contract::kSummary);
+    const std::filesystem::path folder = o.output / runs[seed - 1].folder;
+    const json s = read_json(folder / contract::kSummary);
     // Without --refine the ensemble runs at the scene's own dx, as the first run records it.
     if (block[keys::kDx].is_null() && s.contains(summary::kDx)) block[keys::kDx] = s[summary::kDx];
     const std::string status = s.value(summary::kStatus, "missing");
@@ -65,7 +71,7 @@ int run_ensemble(const StudyOptions& o, std::optional<double> dx, json& block,
     block[keys::kSeeds].push_back(seed);
     block[keys::kRuns].push_back(
         {{keys::run::kSeed, seed},
-         {keys::run::kFolder, std::filesystem::relative(run.output, o.output).generic_string()},
+         {keys::run::kFolder, runs[seed - 1].folder},
          {keys::run::kStatus, status},
          {keys::run::kQuantities, qoi}});
   }
@@ -78,7 +84,6 @@ int run_ensemble(const StudyOptions& o, std::optional<double> dx, json& block,
     statistics[name] = to_json(ensemble_statistics(list, completed));
   }
   block[keys::kStatistics] = statistics;
-  return kOk;
 }
 
 void print_ensemble(const json& block, const std::vector<std::string>& quantity_order) {

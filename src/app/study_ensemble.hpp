@@ -10,14 +10,17 @@
 #include <vector>
 
 #include "app/study_command.hpp"
+#include "app/study_runs.hpp"
 
 namespace sphwall {
 
-// Runs the ensemble at `dx` (none: the scene's own) into `block`; the study quantities met
-// first are appended to `quantity_order`. Returns kOk, or the exit code of a run that ended in
-// bad input or an internal error.
-int run_ensemble(const StudyOptions& options, std::optional<double> dx, nlohmann::json& block,
-                 std::vector<std::string>& quantity_order);
+// The ensemble's runs at `dx` (none: the scene's own), seeds 1 … N.
+std::vector<StudyRun> ensemble_runs(const StudyOptions& options, std::optional<double> dx);
+
+// The ensemble's block from its runs' summaries, once they ran; the study quantities met first
+// are appended to `quantity_order`.
+void collect_ensemble(const StudyOptions& options, std::optional<double> dx,
+                      nlohmann::json& block, std::vector<std::string>& quantity_order);
 
 // The ensemble's table on the terminal: each quantity's mean, std, extremes, spread, verdict.
 void print_ensemble(const nlohmann::json& block, const std::vector<std::string>& quantity_order);

@@ -20,6 +20,7 @@ mstch::array study_columns(const std::string& primary) {
       {"CFL", contract::summary::kCfl},
       {"particles", "particles"},
       {"steps", contract::summary::kSteps},
+      {"threads", contract::summary::kThreads},
       {"wall time [s]", contract::summary::kWallSeconds},
       {"value", "qoi." + primary + ".value"},
       {"error", "qoi." + primary + ".error"}};
@@ -28,6 +29,15 @@ mstch::array study_columns(const std::string& primary) {
     out.push_back(mstch::map{{"header", std::string(header)}, {"column", column}});
   }
   return out;
+}
+
+// How the study ran its runs, when not one at a time (study.json "jobs"): their wall times are
+// those of runs that shared the machine.
+std::string side_by_side(const nlohmann::json& study) {
+  const int jobs = study.value("jobs", 1);
+  return jobs > 1 ? fmt::format(", run {} at a time (each wall time with the others beside it)",
+                                jobs)
+                  : "";
 }
 
 }  // namespace
@@ -74,6 +84,7 @@ mstch::node study_section(const fs::path& run_folder) {
       add(base + contract::summary::kCfl, 1.0);
       add(base + "particles", 1.0);
       add(base + contract::summary::kSteps, 1.0);
+      add(base + contract::summary::kThreads, 1.0);
       add(base + contract::summary::kWallSeconds, 1.0);
       add(base + "qoi." + primary + ".value", 1.0);
       add(base + "qoi." + primary + ".error", 1.0);
@@ -99,11 +110,11 @@ mstch::node study_section(const fs::path& run_folder) {
   mstch::map section{{"study_json", source}, {"ensemble", ensemble_section(s, source, study, own)}};
   if (!rows.empty()) {
     section["refinement"] = mstch::map{
-        {"intro", fmt::format("{} a refinement study of {} runs. Quantity of interest: {}; its "
+        {"intro", fmt::format("{} a refinement study of {} runs{}. Quantity of interest: {}; its "
                               "error is taken against the analytical value where the case has "
                               "one, else against a Richardson extrapolation.",
                               in_refinement ? "This run is one of" : "The study holds", rows.size(),
-                              primary)},
+                              side_by_side(s), primary)},
         {"columns", study_columns(primary)},
         {"runs", rows}};
   }

@@ -20,7 +20,8 @@ std::vector<std::string> variant_arguments(const Variant& variant,
   } else {
     args.insert(args.end(), {variant.scene.string(), "-o", folder, "--overwrite"});
   }
-  args.insert(args.end(), {"--quiet", "--report"});
+  args.push_back("--quiet");
+  if (variant.report) args.push_back("--report");
   if (threads > 0) {
     args.push_back("--threads");
     args.push_back(std::to_string(threads));

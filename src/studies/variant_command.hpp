@@ -13,7 +13,7 @@ namespace sphwall {
 // The running sphwall executable.
 std::filesystem::path own_executable();
 
-// argv of `sphwall run SCENE -o DIR/NAME --overwrite --quiet --report [--threads T] --set ...`,
+// argv of `sphwall run SCENE -o DIR/NAME --overwrite --quiet [--report] [--threads T] --set ...`,
 // or of `sphwall run --resume DIR/NAME --quiet --report [--threads T]` for a variant to resume;
 // threads 0 leaves the thread count to OpenMP (OMP_NUM_THREADS).
 std::vector<std::string> variant_arguments(const Variant& variant,

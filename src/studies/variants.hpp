@@ -17,6 +17,7 @@ struct Variant {
   // Its folder holds an unfinished run of this very scene with a checkpoint: continue it
   // (`sphwall run --resume`) instead of starting again.
   bool resume = false;
+  bool report = true;  // the run writes its report.html (`sphwall run --report`)
 };
 
 // Product: every combination, the last dimension varying fastest. Zip: the i-th values

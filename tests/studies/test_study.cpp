@@ -173,5 +173,49 @@ TEST(StudyEnsemble, RefusesFewerThanTwoRunsAndABadAmplitude) {
   EXPECT_FALSE(std::filesystem::exists(out / contract::kEnsembleFolder));
 }
 
+// --jobs 2 runs the same runs as one job, side by side as `sphwall run` processes: every
+// quantity of every run, the fits and the ensemble's statistics equal to the last bit (a run's
+// results do not depend on its thread count or its process: docs/method.md §16), and each run's
+// log in the study's logs/ folder.
+TEST(StudyJobs, SideBySideTheStudyIsTheSameToTheLastBit) {
+  const auto scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const std::string args = " --refine 0.2,0.15,0.1 --ensemble 2 --quiet --set time.end=0.02";
+  const auto one = testing::scratch_dir("study_jobs_1");
+  const auto two = testing::scratch_dir("study_jobs_2");
+  const auto here = run_sphwall("study " + scene.string() + args + " --threads 1 -o " +
+                                one.string());
+  ASSERT_EQ(here.exit_code, contract::kOk) << here.output;
+  const auto apart = run_sphwall("study " + scene.string() + args + " --jobs 2 -o " +
+                                 two.string());
+  ASSERT_EQ(apart.exit_code, contract::kOk) << apart.output;
+  const auto a = read_manifest(one), b = read_manifest(two);
+  ASSERT_EQ(a["variants"].size(), 1u);
+  ASSERT_EQ(b["variants"][0]["runs"].size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& ra = a["variants"][0]["runs"][k];
+    const auto& rb = b["variants"][0]["runs"][k];
+    EXPECT_EQ(ra["run_folder"], rb["run_folder"]);
+    EXPECT_EQ(ra[keys::kSteps], rb[keys::kSteps]);
+    EXPECT_EQ(ra["qoi"], rb["qoi"]) << ra["run_folder"];
+  }
+  EXPECT_EQ(a["variants"][0]["convergence"], b["variants"][0]["convergence"]);
+  EXPECT_EQ(a[contract::study::kEnsemble], b[contract::study::kEnsemble]);
+  EXPECT_TRUE(std::filesystem::exists(two / contract::kLogsFolder / "ensemble" / "seed_2.log"));
+  EXPECT_TRUE(std::filesystem::exists(two / contract::kLogsFolder / "runs" / "baseline" /
+                                      "dx_0.1.log"));
+}
+
+// A bad value is refused before any run starts, as with one job.
+TEST(StudyJobs, BadInputIsRefusedBeforeAnyRun) {
+  const auto scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const auto out = testing::scratch_dir("study_jobs_bad");
+  const auto result = run_sphwall("study " + scene.string() +
+                                  " --ensemble 2 --jobs 2 --set time.cfl=7 -o " + out.string());
+  EXPECT_EQ(result.exit_code, contract::kBadInput);
+  EXPECT_NE(result.output.find("cfl"), std::string::npos) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(out / contract::kEnsembleFolder));
+  EXPECT_FALSE(std::filesystem::exists(out / contract::kStudyManifest));
+}
+
 }  // namespace
 }  // namespace sphwall
