@@ -23,6 +23,15 @@ const char* first_non_finite(const ParticleSet& p, std::size_t i) {
   return nullptr;
 }
 
+// Check 1 in one test a particle, as the scan makes it every step: a sum of every field is
+// finite when each one is (it could overflow only with a field beyond 1e307, and then the
+// field-by-field test decides), and it is NaN or infinite when any one is.
+bool finite_and_positive(const ParticleSet& p, std::size_t i) {
+  const double sum = p.position[i].sum() + p.velocity[i].sum() + p.acceleration[i].sum() +
+                     p.density[i] + p.stress[i].plane.sum() + p.stress[i].zz;
+  return (std::isfinite(sum) && p.density[i] > 0.0) || !first_non_finite(p, i);
+}
+
 // Check 2, leaving the domain: the soil must stay inside the scene's [domain].
 bool outside(const Box& b, const Vec2& x) {
   return !(x.x() >= b.min.x() && x.x() <= b.max.x() && x.y() >= b.min.y() && x.y() <= b.max.y());
@@ -36,7 +45,7 @@ double density_change(const ParticleSet& p, const ScanLimits& l, std::size_t i) 
 }
 
 ScanFailure classify(const ParticleSet& p, const ScanLimits* l, std::size_t i) {
-  if (first_non_finite(p, i)) return ScanFailure::NonFinite;
+  if (!finite_and_positive(p, i)) return ScanFailure::NonFinite;
   if (!l) return ScanFailure::None;
   if (outside(l->domain, p.position[i])) return ScanFailure::OutsideDomain;
   const double change = density_change(p, *l, i);
