@@ -31,3 +31,9 @@ target_link_libraries(solver_bench PRIVATE sphwall_everything)
 target_include_directories(solver_bench PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(solver_bench PRIVATE SPHWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(solver_bench sphwall_version)
+
+# One parallel region of the step loop (fork, share, barrier) against the same light loop on
+# the calling thread, at 2k–15k particles.
+add_executable(parallel_region_bench parallel_region_bench.cpp)
+target_compile_options(parallel_region_bench PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
+target_link_libraries(parallel_region_bench PRIVATE sphwall_everything benchmark::benchmark)
