@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -61,7 +62,14 @@ inline void expect_identical_runs(const std::filesystem::path& a, const std::fil
   for (const auto& e : fs::directory_iterator(a / contract::kVtuFolder)) {
     const fs::path other = b / contract::kVtuFolder / e.path().filename();
     ASSERT_TRUE(fs::exists(other)) << other;
-    EXPECT_TRUE(file_bytes(e.path()) == file_bytes(other)) << "frame differs: " << other;
+    const std::string frame_a = file_bytes(e.path()), frame_b = file_bytes(other);
+    if (frame_a != frame_b) {
+      const auto mismatch = std::mismatch(frame_a.begin(), frame_a.end(), frame_b.begin(),
+                                          frame_b.end());
+      ADD_FAILURE() << "frame differs: " << other << " (" << frame_b.size() << " bytes) from "
+                    << e.path() << " (" << frame_a.size() << " bytes), first at byte "
+                    << (mismatch.first - frame_a.begin());
+    }
     ++frames;
   }
   EXPECT_GT(frames, 2u);

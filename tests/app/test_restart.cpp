@@ -3,7 +3,9 @@
 // one uninterrupted run. The scene is the rigid wall on sand (wall effect state, contact springs,
 // Drucker–Prager soil), coarse so that each run takes a few seconds.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,20 +34,31 @@ std::string scene() {
 
 // The run every other is compared with. Each test runs in its own process, so it is made once
 // per build of the executable (stamped with its modification time) and shared through the
-// scratch folder; made under a temporary name and renamed, as tests may run in parallel.
+// scratch folder. Tests run in parallel: the first to need it makes it while holding a lock on
+// the folder beside it, and the others wait for the lock, so none replaces the reference while
+// another reads it (under a temporary name and renamed, so a test killed while making it
+// leaves no half reference).
 fs::path reference_run() {
-  const fs::path dir = fs::path(SPHWALL_TEST_OUTPUT_DIR) / "restart" / "reference";
+  const fs::path parent = fs::path(SPHWALL_TEST_OUTPUT_DIR) / "restart";
+  const fs::path dir = parent / "reference";
+  fs::create_directories(parent);
+  const int lock = open((parent / "reference.lock").c_str(), O_CREAT | O_RDWR, 0644);
+  EXPECT_GE(lock, 0) << "cannot open the reference's lock file";
+  if (lock >= 0) flock(lock, LOCK_EX);
   const std::string stamp =
       std::to_string(fs::last_write_time(SPHWALL_EXECUTABLE).time_since_epoch().count());
-  if (testing::file_bytes(dir / "stamp") == stamp) return dir;
-  const fs::path tmp = testing::scratch_dir("restart/reference.tmp-" + std::to_string(getpid()));
-  const auto r = run_sphwall("run " + scene() + " -o " + tmp.string() + kSets + " --threads 1");
-  EXPECT_EQ(r.exit_code, contract::kOk) << r.output;
-  std::ofstream(tmp / "stamp") << stamp;
-  std::error_code ec;
-  if (testing::file_bytes(dir / "stamp") != stamp) fs::remove_all(dir, ec);
-  fs::rename(tmp, dir, ec);
-  if (ec) fs::remove_all(tmp, ec);  // another test made it first
+  if (testing::file_bytes(dir / "stamp") != stamp) {
+    const fs::path tmp =
+        testing::scratch_dir("restart/reference.tmp-" + std::to_string(getpid()));
+    const auto r = run_sphwall("run " + scene() + " -o " + tmp.string() + kSets + " --threads 1");
+    EXPECT_EQ(r.exit_code, contract::kOk) << r.output;
+    std::ofstream(tmp / "stamp") << stamp;
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    fs::rename(tmp, dir, ec);
+    EXPECT_FALSE(ec) << "cannot put the reference run in place: " << ec.message();
+  }
+  if (lock >= 0) close(lock);  // releases the lock
   return dir;
 }
 
