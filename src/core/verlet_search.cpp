@@ -16,7 +16,8 @@ bool VerletNeighbourSearch::needs_rebuild(const ParticleSet& p) const {
   const long n = static_cast<long>(p.boundary_count());
   double d2 = 0.0;
   // A few nanoseconds a dummy: below kLightLoopSerialBelow, on the calling thread (parallel.hpp).
-#pragma omp parallel for schedule(static) reduction(max : d2) if (n >= static_cast<long>(kLightLoopSerialBelow))
+  const bool in_parallel = n >= static_cast<long>(kLightLoopSerialBelow);
+#pragma omp parallel for schedule(static) reduction(max : d2) if (in_parallel)
   for (long b = 0; b < n; ++b) {
     d2 = std::max(d2, (p.position[soil + b] - boundary_at_rebuild_[b]).squaredNorm());
   }

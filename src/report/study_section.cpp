@@ -35,7 +35,7 @@ mstch::array study_columns(const std::string& primary) {
 // those of runs that shared the machine.
 std::string side_by_side(const nlohmann::json& study) {
   const int jobs = study.value("jobs", 1);
-  return jobs > 1 ? fmt::format(", run {} at a time (each wall time with the others beside it)",
+  return jobs > 1 ? fmt::format(", {} at a time (each wall time measured with the others running)",
                                 jobs)
                   : "";
 }
