@@ -12,6 +12,7 @@
 #include "app/run_command.hpp"
 #include "app/study_ensemble.hpp"
 #include "app/study_runs.hpp"
+#include "contract/study_manifest_keys.hpp"
 #include "checks/convergence.hpp"
 #include "core/atomic_file.hpp"
 #include "report/figures_module.hpp"
@@ -246,7 +247,7 @@ int study_command(const StudyOptions& o) {
   json study = {{"scene", o.scene.string()},
                 {"refine", spacings},
                 {"overrides", o.overrides},
-                {"jobs", jobs},
+                {contract::study::kJobs, jobs},
                 {"variants", json::array()}};
   std::vector<std::string> quantity_order;  // as study_quantities lists them
   for (const Variant& variant : variants) {

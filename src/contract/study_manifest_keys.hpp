@@ -1,6 +1,6 @@
-// The keys of a study's study.json (`sphwall study`) that its ensemble writes: the runs that
-// differ only by the seed of the lattice perturbation, and the spread of each quantity over them
-// (docs/method.md §26).
+// The keys of a study's study.json (`sphwall study`) that its report reads: how its runs ran, and
+// what its ensemble writes: the runs that differ only by the seed of the lattice perturbation,
+// and the spread of each quantity over them (docs/method.md §26).
 //
 // Header only, without dependencies: part of the output folder's contract (run_folder.hpp).
 #pragma once
@@ -14,6 +14,8 @@ inline constexpr char kEnsembleFolder[] = "ensemble";
 inline std::string ensemble_seed_folder(long seed) { return "seed_" + std::to_string(seed); }
 
 namespace study {
+// The runs that ran at a time (--jobs, lowered to the runs and the cores; 1: one after another).
+inline constexpr char kJobs[] = "jobs";
 inline constexpr char kEnsemble[] = "ensemble";  // the block below, absent without --ensemble
 namespace ensemble {
 inline constexpr char kDx[] = "dx";                // the spacing every seed ran at (m)

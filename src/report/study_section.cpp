@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "contract/run_folder.hpp"
+#include "contract/study_manifest_keys.hpp"
 #include "report/ensemble_section.hpp"
 #include "report/json_path.hpp"
 #include "report/number_cell.hpp"
@@ -34,7 +35,7 @@ mstch::array study_columns(const std::string& primary) {
 // How the study ran its runs, when not one at a time (study.json "jobs"): their wall times are
 // those of runs that shared the machine.
 std::string side_by_side(const nlohmann::json& study) {
-  const int jobs = study.value("jobs", 1);
+  const int jobs = study.value(contract::study::kJobs, 1);
   return jobs > 1 ? fmt::format(", {} at a time (each wall time measured with the others running)",
                                 jobs)
                   : "";

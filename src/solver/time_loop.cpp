@@ -178,10 +178,15 @@ void TimeLoop::rebuild_if_needed() {
 // is shared among the stages' timers as the threads' time was.
 void TimeLoop::refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate& update) {
   using Clock = std::chrono::steady_clock;
-  std::vector<std::size_t> stage_timer{neighbour_timer_};
-  std::vector<Effect*> stage_effect{nullptr};
-  std::vector<StepContext> stage_context{ctx};
-  std::vector<bool> stage_prepares_forces{false};
+  // Stage 0 refreshes the rows (the neighbour search's timer); then one stage an effect.
+  enum class Work { RefreshRows, RunBlock, PrepareForces };
+  struct Stage {
+    std::size_t timer;
+    Effect* effect;
+    StepContext context;
+    Work work;
+  };
+  std::vector<Stage> stages{{neighbour_timer_, nullptr, ctx, Work::RefreshRows}};
   for (const Phase phase : {Phase::Prepare, Phase::Rates, Phase::Forces}) {
     for (std::size_t k = 0; k < effects_.size(); ++k) {
       Effect& e = *effects_[k].effect;
@@ -195,32 +200,34 @@ void TimeLoop::refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate&
         e.begin_blocks(ctx);
       }
       timers_[k].seconds += std::chrono::duration<double>(Clock::now() - start).count();
-      stage_timer.push_back(k);
-      stage_effect.push_back(&e);
-      stage_context.push_back(ctx);
-      stage_context.back().after_rates = k == stress_update_effect_ ? &update : nullptr;
-      stage_prepares_forces.push_back(forces);
+      stages.push_back({k, &e, ctx, forces ? Work::PrepareForces : Work::RunBlock});
+      stages.back().context.after_rates = k == stress_update_effect_ ? &update : nullptr;
     }
   }
-  const std::size_t stages = stage_timer.size();
-  std::vector<double> thread_seconds(stages, 0.0);
+  std::vector<double> thread_seconds(stages.size(), 0.0);
   const std::size_t n = particles_.soil_count();
   const long blocks = static_cast<long>((n + kPipelineBlock - 1) / kPipelineBlock);
   const auto start = Clock::now();
 #pragma omp parallel
   {
-    std::vector<double> mine(stages, 0.0);
+    std::vector<double> mine(stages.size(), 0.0);
 #pragma omp for schedule(static)
     for (long b = 0; b < blocks; ++b) {
       const std::size_t begin = static_cast<std::size_t>(b) * kPipelineBlock;
       const std::size_t end = std::min(n, begin + kPipelineBlock);
       auto t = Clock::now();
-      search_.refresh_block(particles_, *kernel_, neighbours_, begin, end);
-      for (std::size_t s = 0; s < stages; ++s) {
-        if (stage_prepares_forces[s]) {
-          stage_effect[s]->prepare_block(stage_context[s], begin, end);
-        } else if (s > 0) {
-          stage_effect[s]->run_block(stage_context[s], begin, end);
+      for (std::size_t s = 0; s < stages.size(); ++s) {
+        Stage& stage = stages[s];
+        switch (stage.work) {
+          case Work::RefreshRows:
+            search_.refresh_block(particles_, *kernel_, neighbours_, begin, end);
+            break;
+          case Work::RunBlock:
+            stage.effect->run_block(stage.context, begin, end);
+            break;
+          case Work::PrepareForces:
+            stage.effect->prepare_block(stage.context, begin, end);
+            break;
         }
         const auto now = Clock::now();
         mine[s] += std::chrono::duration<double>(now - t).count();
@@ -228,16 +235,16 @@ void TimeLoop::refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate&
       }
     }
 #pragma omp critical
-    for (std::size_t s = 0; s < stages; ++s) thread_seconds[s] += mine[s];
+    for (std::size_t s = 0; s < stages.size(); ++s) thread_seconds[s] += mine[s];
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   double threads_total = 0.0;
   for (double t : thread_seconds) threads_total += t;
-  for (std::size_t s = 0; s < stages; ++s) {
-    PhaseTimer& timer = timers_[stage_timer[s]];
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    PhaseTimer& timer = timers_[stages[s].timer];
     timer.seconds += threads_total > 0.0 ? wall * thread_seconds[s] / threads_total : 0.0;
     // The neighbour search counted its call already, and a Forces effect counts its own.
-    if (s > 0 && !stage_prepares_forces[s]) ++timer.calls;
+    if (stages[s].work == Work::RunBlock) ++timer.calls;
   }
 }
 

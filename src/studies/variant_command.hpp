@@ -14,7 +14,7 @@ namespace sphwall {
 std::filesystem::path own_executable();
 
 // argv of `sphwall run SCENE -o DIR/NAME --overwrite --quiet [--report] [--threads T] --set ...`,
-// or of `sphwall run --resume DIR/NAME --quiet --report [--threads T]` for a variant to resume;
+// or of `sphwall run --resume DIR/NAME --quiet [--report] [--threads T]` for a variant to resume;
 // threads 0 leaves the thread count to OpenMP (OMP_NUM_THREADS).
 std::vector<std::string> variant_arguments(const Variant& variant,
                                            const std::filesystem::path& sweep_folder, int threads);

@@ -129,9 +129,7 @@ class PairPass final : public Effect {
   void forces(StepContext& ctx) override { run(ctx); }
   void begin_blocks(StepContext& ctx) override { prepare_terms(ctx); }
   void begin_preparation_blocks(StepContext& ctx) override {
-    begin_prepare(first_, ctx);
-    begin_prepare(second_, ctx);
-    begin_prepare(third_, ctx);
+    begin_terms(ctx);
     prepared_in_blocks_ = true;
   }
   void prepare_block(StepContext& ctx, std::size_t begin, std::size_t end) override {
@@ -157,9 +155,14 @@ class PairPass final : public Effect {
   static constexpr bool kPreparesParticles =
       prepares_particles<First>() || prepares_particles<Second>() || prepares_particles<Third>();
 
+  void begin_terms(StepContext& ctx) {
+    begin_prepare(first_, ctx);
+    begin_prepare(second_, ctx);
+    begin_prepare(third_, ctx);
+  }
   // Every term's preparation, its particles in one parallel loop.
   void prepare_terms(StepContext& ctx) {
-    begin_preparation_blocks(ctx);
+    begin_terms(ctx);
     if constexpr (kPreparesParticles) {
       for_each_block(ctx.particles.soil_count(), kUpdateBlock,
                      [&](std::size_t begin, std::size_t end) { prepare_block(ctx, begin, end); });
@@ -170,13 +173,13 @@ class PairPass final : public Effect {
     end_prepare(first_, ctx);
     end_prepare(second_, ctx);
     end_prepare(third_, ctx);
-    prepared_in_blocks_ = false;
   }
 
   void run(StepContext& ctx) {
     // Prepared in the solver's rates pipeline (begin_preparation_blocks, prepare_block), or now.
     if (prepared_in_blocks_) {
       finish_preparation(ctx);
+      prepared_in_blocks_ = false;
     } else {
       prepare_terms(ctx);
     }
