@@ -32,6 +32,7 @@ add_executable(unit_tests
   model/test_wall_soil_interaction.cpp
   solver/test_step_size.cpp
   solver/test_time_loop.cpp
+  solver/test_time_step_order.cpp
   run/test_checkpoint_file.cpp
   run/test_output_files.cpp
   run/test_run_folder_contract.cpp

@@ -85,6 +85,7 @@ std::vector<std::unique_ptr<Material>> Catalogue::build_materials(const Scene& s
     const MaterialComponent* c = material(spec.model);
     if (!c) throw std::invalid_argument("no material model named '" + spec.model + "'");
     out.push_back(c->build(spec));
+    out.back()->set_stress_integration(scene.stress_integration);
   }
   return out;
 }

@@ -57,6 +57,9 @@ struct Capabilities {
   // The solver runs every writer before any reader.
   bool writes_dummy_pair_forces = false;
   bool reads_dummy_pair_forces = false;
+  // Its Forces work reads StepContext::predicted_velocity and the dummies' from it: the solver
+  // then predicts them every step.
+  bool reads_predicted_velocity = false;
 
   bool uses(Phase p) const {
     for (Phase q : phases) {

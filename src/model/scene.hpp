@@ -17,6 +17,7 @@
 #include "core/types.hpp"
 #include "model/bodies/wall_spec.hpp"
 #include "model/materials/drucker_prager_match.hpp"
+#include "model/materials/material.hpp"
 
 namespace sphwall {
 
@@ -68,6 +69,7 @@ struct Scene {
   double output_interval{};
   double series_interval{};
   double cfl{};
+  StressIntegration stress_integration = StressIntegration::BackwardEulerReturn;  // time.stress_integration
   double checkpoint_interval{};  // 0: with every frame
 
   // Health-check bounds ([health]).

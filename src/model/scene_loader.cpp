@@ -60,6 +60,7 @@ struct SceneBuilder {
     s.output_interval = real("time.output_interval");
     s.series_interval = real("time.series_interval");
     s.cfl = real("time.cfl");
+    s.stress_integration = stress_integration_named(text("time.stress_integration"));
     s.checkpoint_interval = real("time.checkpoint_interval");
     s.max_compression = real("health.max_compression");
     s.max_expansion = real("health.max_expansion");

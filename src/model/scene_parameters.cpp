@@ -34,6 +34,11 @@ std::vector<ParamSpec> scene_parameters(const std::vector<std::string>& effect_n
   b.real("time.series_interval", "s", "0.001", {0.0, 1e5},
          "simulated time between rows of the time series; 0: every step");
   b.real("time.cfl", "-", "0.1", {0.0, 0.5, true}, "Courant number C in dt = C h / (c + |v|max)");
+  b.add("time.stress_integration", T::Choice, "-", "\"return_mapping\"",
+        "how the soil's stress advances over a step: return_mapping (elastic trial, "
+        "backward-Euler return), forward_euler (Bui et al. 2008's elastic-plastic rate, then "
+        "the return) or midpoint (of that rate) (docs/method.md §7a)")
+      .choices = {"return_mapping", "forward_euler", "midpoint"};
   b.real("time.checkpoint_interval", "s", "0.0", {0.0, 1e5},
          "simulated time between restart checkpoints (OUT/checkpoint.h5); 0: with every frame");
 

@@ -31,6 +31,12 @@ struct StepContext {
   std::vector<Vec2>& boundary_pair_acceleration;
   double time;
   double dt;
+  // The soil's velocity predicted to the end of the step, v^{n+½} + ½Δt a^n, for the Forces
+  // phase's velocity-dependent terms (docs/method.md §16, eq. 16.1), and the dummy velocity of
+  // each entry of neighbours.boundary from it, filled in the Prepare phase by the boundary
+  // effect. Null unless an effect asks for them (Capabilities::reads_predicted_velocity).
+  const std::vector<Vec2>* predicted_velocity = nullptr;
+  std::vector<Vec2>* boundary_pair_predicted_velocity = nullptr;
   // Given to the pass that runs the stress update (Capabilities::runs_stress_update) when the
   // solver schedules it there: the solver's density and stress update, to be called on a block
   // of particles as soon as their rates are complete, while they are in cache. It changes

@@ -57,6 +57,7 @@ TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>
       stress_update_effect_(effects_.size()) {
   for (const auto& e : effects_) {
     capabilities_.push_back(e.effect->capabilities());
+    predicts_velocity_ = predicts_velocity_ || capabilities_.back().reads_predicted_velocity;
     if (auto* a = dynamic_cast<AdjustsMaterials*>(e.effect.get())) material_adjusters_.push_back(a);
   }
   check_write_order();
@@ -121,8 +122,32 @@ void TimeLoop::check_write_order() const {
 }
 
 StepContext TimeLoop::context(double dt) {
-  return StepContext{particles_,           neighbours_, *kernel_, boundary_pair_velocity_,
-                     boundary_pair_acceleration_, time_,      dt};
+  StepContext ctx{particles_,           neighbours_, *kernel_, boundary_pair_velocity_,
+                  boundary_pair_acceleration_, time_,      dt};
+  if (predicts_velocity_) {
+    ctx.predicted_velocity = &predicted_velocity_;
+    ctx.boundary_pair_predicted_velocity = &boundary_pair_predicted_velocity_;
+  }
+  return ctx;
+}
+
+// eq. 16.1: v^{n+1} ≈ v^{n+½} + ½Δt a^n, for the velocity-dependent forces at t^{n+1}; the
+// acceleration is still the previous step's here (the Forces phase has not run).
+void TimeLoop::predict_velocities(double dt) {
+  if (!predicts_velocity_) return;
+  ParticleSet& p = particles_;
+  predicted_velocity_.resize(p.soil_count());
+  for_each_particle(p.soil_count(), [&](std::size_t i) {
+    predicted_velocity_[i] = p.velocity[i] + 0.5 * dt * p.acceleration[i];
+  });
+}
+
+void TimeLoop::size_boundary_pair_arrays() {
+  boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
+  boundary_pair_acceleration_.resize(neighbours_.boundary.total(), Vec2::Zero());
+  if (predicts_velocity_) {
+    boundary_pair_predicted_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
+  }
 }
 
 void TimeLoop::run_phase(Phase phase, StepContext& ctx) {
@@ -156,8 +181,7 @@ void TimeLoop::neighbour_search() {
   ScopedTimer timer(timers_[neighbour_timer_]);
   rebuild_if_needed();
   search_.refresh(particles_, *kernel_, neighbours_);
-  boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
-  boundary_pair_acceleration_.resize(neighbours_.boundary.total(), Vec2::Zero());
+  size_boundary_pair_arrays();
 }
 
 void TimeLoop::rebuild_if_needed() {
@@ -267,6 +291,7 @@ double TimeLoop::stable_step(const StepContext& ctx) const {
 
 void TimeLoop::initialise() {
   neighbour_search();
+  predict_velocities(0.0);
   StepContext ctx = context(0.0);
   run_phase(Phase::Prepare, ctx);
   run_phase(Phase::Forces, ctx);
@@ -329,10 +354,13 @@ void TimeLoop::step(double max_dt) {
     ScopedTimer timer(timers_[neighbour_timer_]);
     rebuild_if_needed();
     search_.size_rows(particles_, neighbours_);  // the rows are refreshed in the pipeline
-    boundary_pair_velocity_.resize(neighbours_.boundary.total(), Vec2::Zero());
-    boundary_pair_acceleration_.resize(neighbours_.boundary.total(), Vec2::Zero());
+    size_boundary_pair_arrays();
   } else {
     neighbour_search();
+  }
+  {
+    ScopedTimer timer(timers_[integration_timer_]);
+    predict_velocities(dt);
   }
   time_ += dt;
   for (AdjustsMaterials* a : material_adjusters_) a->adjust_materials(time_, materials_);
@@ -364,7 +392,8 @@ void TimeLoop::step(double max_dt) {
 
 std::size_t TimeLoop::memory_bytes() const {
   return particles_.memory_bytes() + neighbours_.memory_bytes() + search_.memory_bytes() +
-         (boundary_pair_velocity_.capacity() + boundary_pair_acceleration_.capacity()) *
+         (boundary_pair_velocity_.capacity() + boundary_pair_acceleration_.capacity() +
+          predicted_velocity_.capacity() + boundary_pair_predicted_velocity_.capacity()) *
              sizeof(Vec2);
 }
 

@@ -86,6 +86,8 @@ class TimeLoop {
   void run_phase(Phase phase, StepContext& ctx);
   void neighbour_search();
   void rebuild_if_needed();
+  void size_boundary_pair_arrays();
+  void predict_velocities(double dt);
   void refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate& update);
   void update_stress_and_density(double dt);
   StepContext context(double dt);
@@ -101,6 +103,10 @@ class TimeLoop {
   VerletNeighbourSearch search_;
   NeighbourLists neighbours_;
   std::vector<Vec2> boundary_pair_velocity_;
+  // v^{n+½} + ½Δt a^n of the soil and its dummies' mirror, when an effect reads them (eq. 16.1).
+  bool predicts_velocity_ = false;
+  std::vector<Vec2> predicted_velocity_;
+  std::vector<Vec2> boundary_pair_predicted_velocity_;
   std::vector<Vec2> boundary_pair_acceleration_;  // StepContext::boundary_pair_acceleration
   double cfl_;
   ScanLimits scan_limits_;

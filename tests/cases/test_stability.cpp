@@ -108,10 +108,13 @@ TEST(Stability, DilatancyCutoffBoundsTheDilationOfACollapsingColumn) {
 }
 
 // μ = 0.1: the 3 g slope pushes the wall metres along its base (design checks say it must
-// slide: F_s < 1) without overturning, and it comes to rest in equilibrium.
+// slide: F_s < 1) without overturning, and it comes to rest in equilibrium. Run to 9 s, not
+// the case's 6.5 s: at this dx and C = 0.2 the slope slips once more after the wall stopped
+// (5.8 s; the soil's kinetic energy 1.7 kJ/m at 6.5 s, the wall at 0.03 m/s), and is at rest
+// by 9 s (friction = thrust within 0.4 %); at C = 0.1 and 0.4 it is at rest by 6.5 s.
 TEST(Stability, LowFrictionWallSlidesAndComesToRest) {
-  const auto s =
-      run_healthy("slope_failure/ramp_3g_mu010.toml", "ramp_3g_mu010", "--set sph.dx=0.5");
+  const auto s = run_healthy("slope_failure/ramp_3g_mu010.toml", "ramp_3g_mu010",
+                             "--set sph.dx=0.5 --set time.end=9.0");
   const auto& wall = s[keys::kWall];
   EXPECT_GT(wall[keys::wall::kFinalDisplacementX].get<double>(), 1.0);
   EXPECT_LT(std::abs(wall[keys::wall::kMaxAbsTilt].get<double>()), 5.0);

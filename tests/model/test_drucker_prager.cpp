@@ -84,6 +84,30 @@ TEST(DruckerPrager, ElasticInsideTheSurfaceMatchesLinearElastic) {
   EXPECT_EQ(state.plastic_strain, 0.0);
 }
 
+TEST(DruckerPrager, TheMidpointRuleTakesTheJaumannTermsAtTheHalfStep) {
+  // The state and rates above under time.stress_integration = midpoint (docs/method.md §7a):
+  // σ½ = σ + ½Δt σ̇ = (−119999.6246, −90000.0754, −99999.925, 4000.0615); its Jaumann terms
+  // 2ω̇σxy = 8.000123, ω̇(σyy − σxx) = 29.9995492 replace 8 and 30, so
+  // σ ← (−119999.2491999877, −90000.1508000123, −99999.85, 4000.12299995492).
+  DruckerPrager m = soil(10.0);
+  LinearElastic elastic(kDensity, kModuli);
+  m.set_stress_integration(StressIntegration::Midpoint);
+  elastic.set_stress_integration(StressIntegration::Midpoint);
+  const Stress start = make_stress(-120e3, -90e3, -100e3, 4e3);
+  const Mat2 rate = make_rate(1e-3, -5e-4, 2e-4);
+  MaterialState state;
+  MaterialState elastic_state;
+  const Stress out = m.update(start, rate, 1e-3, 1e-4, state);
+  const Stress expected = elastic.update(start, rate, 1e-3, 1e-4, elastic_state);
+  EXPECT_EQ(out.plane, expected.plane);
+  EXPECT_EQ(out.zz, expected.zz);
+  EXPECT_NEAR(out.plane(0, 0), -119999.2491999877, 1e-8);
+  EXPECT_NEAR(out.plane(1, 1), -90000.1508000123, 1e-8);
+  EXPECT_NEAR(out.zz, -99999.85, 1e-8);
+  EXPECT_NEAR(out.plane(0, 1), 4000.12299995492, 1e-8);
+  EXPECT_EQ(state.plastic_strain, 0.0);
+}
+
 TEST(DruckerPrager, PlasticLoadingStaysOnTheSurface) {
   // Pure-shear state on the surface, ψ = φ = 30° (associated: α_ψ = α_φ = 1/√39), ε̇ =
   // [[2e-2, 1e-2], [1e-2, −2e-2]], Δt = 1e-3, no spin. tr ε̇ = 0, s:ε̇ = 2 τ ε̇xy, so
@@ -97,7 +121,9 @@ TEST(DruckerPrager, PlasticLoadingStaysOnTheSurface) {
   //   r = 0.99999773458159872 removes the second-order drift: s_xx = 119.99972815…,
   //   s_xy = 56375.488037213937.
   // Plastic strain: Δt λ̇ + (1 − r)√J2/G = 1.4444444444444444e-5 + 4.2571548877990728e-8.
-  const DruckerPrager m = soil(30.0);
+  // (The forward-Euler form of docs/method.md §7a, whose algebra this is.)
+  DruckerPrager m = soil(30.0);
+  m.set_stress_integration(StressIntegration::ForwardEuler);
   const Stress start = make_stress(-1e5, -1e5, -1e5, kTauOnSurface);
   ASSERT_LT(relative_yield(start, m), 1e-14);
   MaterialState state;
@@ -113,6 +139,31 @@ TEST(DruckerPrager, PlasticLoadingStaysOnTheSurface) {
   const double increment = state.plastic_strain - 1e-3;
   EXPECT_GT(increment, 0.0);
   EXPECT_NEAR(increment, 1.4444444444444444e-5 + 4.2571548877990728e-8, 1e-15);
+}
+
+// The default step (docs/method.md §7a, eq. 7a.3) on the state and rate above. The elastic
+// trial adds 2G ė Δt = (120, −120, 0, 60) Pa; the backward-Euler return to the cone is the one
+// point σ with (i) f(σ) = 0, (ii) s parallel to the trial's, and one Δλ for both (iii)
+// √J2_tr − √J2 = G Δλ and (iv) I1_tr − I1 = 9 K α_ψ Δλ (the potential's gradient
+// s/(2√J2) + α_ψ I, de Souza Neto, Perić & Owen 2008, §8.3.2), (v) Δλ the plastic strain's step.
+TEST(DruckerPrager, TheReturnMappingEndsOnTheConeAlongThePotentialsGradient) {
+  const DruckerPrager m = soil(30.0);
+  const double G = kModuli.shear(), K = kModuli.bulk();
+  const Stress start = make_stress(-1e5, -1e5, -1e5, kTauOnSurface);
+  MaterialState state;
+  const Stress out = m.update(start, make_rate(2e-2, -2e-2, 1e-2), 0.0, 1e-3, state);
+  const double trial_xx = 120.0, trial_xy = kTauOnSurface + 60.0;  // the trial's deviator
+  const double trial_root_j2 = std::sqrt(trial_xx * trial_xx + trial_xy * trial_xy);
+  const double mean = (out.plane(0, 0) + out.plane(1, 1) + out.zz) / 3.0;
+  const double s_xx = out.plane(0, 0) - mean, s_xy = out.plane(0, 1);
+  const double root_j2 = std::sqrt(s_xx * s_xx + s_xy * s_xy);  // s_yy = −s_xx, s_zz = 0
+  EXPECT_LT(relative_yield(out, m), 1e-12);                                   // (i)
+  EXPECT_NEAR(s_xx / s_xy, trial_xx / trial_xy, 1e-12);                      // (ii)
+  EXPECT_NEAR(out.zz - mean, 0.0, 1e-9);
+  const double step = state.plastic_strain;                                   // (v)
+  EXPECT_GT(step, 0.0);
+  EXPECT_NEAR(trial_root_j2 - root_j2, G * step, 1e-9 * trial_root_j2);      // (iii)
+  EXPECT_NEAR(-3e5 - 3.0 * mean, 9.0 * K * m.alpha_psi() * step, 1e-6);      // (iv)
 }
 
 TEST(DruckerPrager, RadialPlasticLoadingNeedsNoReturn) {
@@ -201,7 +252,9 @@ TEST(DruckerPrager, OnSurfaceToleranceIsRelative) {
   //   plastic strain Δt λ̇ = 1e-9 · 1.4444444444444444e-2 (λ̇ of the test above).
   // s_xy = τ(1 − 1e-6) (f ≈ −0.056 Pa, beyond the 1e-8 relative tolerance of
   //   1e-8·(k_c + 3e5 α_φ + τ) ≈ 1.1e-3 Pa) is elastic: no plastic strain.
-  const DruckerPrager m = soil(30.0);
+  // (The forward-Euler form of docs/method.md §7a: the return mapping needs no tolerance.)
+  DruckerPrager m = soil(30.0);
+  m.set_stress_integration(StressIntegration::ForwardEuler);
   const Mat2 rate = make_rate(0.0, 0.0, 1e-2);
   MaterialState touching;
   m.update(make_stress(-1e5, -1e5, -1e5, kTauOnSurface * (1.0 - 1e-12)), rate, 0.0, 1e-9, touching);

@@ -200,7 +200,9 @@ TEST(TimersAccountForTheLoop, EveryPhaseTimedWithTheCallsOfItsSteps) {
       {"rigid_wall", 4 * n + 1},           // Kick, Drift, Forces, Kick; Forces at initialise
       {"fixed_boundary_load", 3 * n + 1},  // Kick, Forces, Kick; Forces at initialise
       {"neighbour_search", n + 1},
-      {"integration", 2 * n + 1},  // the first half kick and drift, the scan after the last
+      // the first half kick and drift, the velocities predicted for the viscosity (eq. 16.1),
+      // the scan after the last
+      {"integration", 3 * n + 1},
       {"health_checks", n},
       {"output", n + 2},  // the first frame, after every step, the last checkpoint
   };

@@ -38,15 +38,22 @@ std::unique_ptr<Simulation> simulation(const std::string& scene) {
 }
 
 // A step context on the simulation's neighbour rows, the dummies' pair velocities filled by its
-// Prepare phase.
+// Prepare phase, and the velocities predicted as the solver does (eq. 16.1).
 struct Context {
-  std::vector<Vec2> pair_velocity, pair_acceleration;
+  std::vector<Vec2> pair_velocity, pair_acceleration, predicted, pair_predicted;
   StepContext ctx;
   explicit Context(Simulation& sim)
       : pair_velocity(sim.loop->neighbours().boundary.total(), Vec2::Zero()),
         pair_acceleration(pair_velocity.size(), Vec2::Zero()),
+        pair_predicted(pair_velocity.size(), Vec2::Zero()),
         ctx{sim.particles,     sim.loop->neighbours(), sim.loop->kernel(), pair_velocity,
             pair_acceleration, sim.loop->time(),       sim.loop->last_dt()} {
+    const ParticleSet& p = sim.particles;
+    for (std::size_t i = 0; i < p.soil_count(); ++i) {
+      predicted.push_back(p.velocity[i] + 0.5 * ctx.dt * p.acceleration[i]);
+    }
+    ctx.predicted_velocity = &predicted;
+    ctx.boundary_pair_predicted_velocity = &pair_predicted;
     for (auto& e : sim.loop->effects()) {
       if (e.effect->capabilities().uses(Phase::Prepare)) e.effect->prepare(ctx);
     }

@@ -24,6 +24,9 @@ Vec2 DummyBoundary::dummy_velocity(const Vec2& x_soil, const Vec2& v_soil, const
 
 void DummyBoundary::prepare(StepContext& ctx) {
   ctx.boundary_pair_velocity.resize(ctx.neighbours.boundary.total());
+  if (ctx.boundary_pair_predicted_velocity) {
+    ctx.boundary_pair_predicted_velocity->resize(ctx.neighbours.boundary.total());
+  }
   for_each_block(ctx.particles.soil_count(), 256,
                  [&](std::size_t begin, std::size_t end) { run_block(ctx, begin, end); });
 }
@@ -36,9 +39,17 @@ void DummyBoundary::run_block(StepContext& ctx, std::size_t begin, std::size_t e
     std::size_t k = rows.begin_index(i);
     for (const auto& e : rows.row(i)) {
       const std::size_t b = static_cast<std::size_t>(e.j) - first_dummy;
-      ctx.boundary_pair_velocity[k++] =
+      ctx.boundary_pair_velocity[k] =
           dummy_velocity(p.position[i], p.velocity[i], p.position[e.j], p.boundary_normal[b],
                          p.boundary_depth[b], p.boundary_velocity[b], p.boundary_slip[b]);
+      // The same mirror of the soil's predicted velocity, for the Forces phase (eq. 16.1);
+      // the wall's own velocity stays its half step's.
+      if (ctx.boundary_pair_predicted_velocity) {
+        (*ctx.boundary_pair_predicted_velocity)[k] = dummy_velocity(
+            p.position[i], (*ctx.predicted_velocity)[i], p.position[e.j], p.boundary_normal[b],
+            p.boundary_depth[b], p.boundary_velocity[b], p.boundary_slip[b]);
+      }
+      ++k;
     }
   }
 }

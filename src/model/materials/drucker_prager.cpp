@@ -75,11 +75,11 @@ double DruckerPrager::plastic_multiplier_numerator(double i1, double root_j2, do
   return 3.0 * constants_.alpha_phi * bulk_ * volumetric_rate + (shear_ / root_j2) * s_dot_rate;
 }
 
-Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, double spin, double dt,
-                             MaterialState& state) const {
+StressComponents DruckerPrager::stress_rate(const StressComponents& sigma, const Mat2& strain_rate,
+                                            double spin, double dt, const MaterialState& state,
+                                            PlasticFlow& flow) const {
   const double G = shear_;
   const double K = bulk_;
-  const StressComponents sigma = components(stress);
   const double exx = strain_rate(0, 0), eyy = strain_rate(1, 1), exy = strain_rate(0, 1);
   const double volumetric = exx + eyy;  // tr(ε̇), ε̇zz = 0
   // Elastic part: Jaumann rotation + 2G ė + K tr(ε̇) I.
@@ -90,28 +90,102 @@ Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, doub
   const StressComponents s = deviator_of(sigma);
   const double root_j2 = root_j2_of(s);
   const double s_dot_rate = s.xx * exx + s.yy * eyy + 2.0 * s.xy * exy;
-  const double numerator = plastic_multiplier_numerator(sigma.trace(), root_j2, s_dot_rate, volumetric);
+  const double numerator =
+      plastic_multiplier_numerator(sigma.trace(), root_j2, s_dot_rate, volumetric);
+  flow = {};
   // Loading only (N > 0; unloading is elastic): ψ as far as the critical state allows
   // (docs/method.md §8b; without a cut-off α_ψ itself), λ̇ = N / (9 α_φ α_ψ K + G) (§8).
   if (numerator > 0.0) {
-    const double alpha_psi =
+    flow.alpha_psi =
         mobilised_alpha_psi(constants_.alpha_psi, state.plastic_volumetric_strain,
                             volumetric_strain_limit_, numerator, constants_.alpha_phi, K, G, dt);
-    const double multiplier_rate = numerator / (9.0 * constants_.alpha_phi * alpha_psi * K + G);
+    flow.multiplier_rate = numerator / (9.0 * constants_.alpha_phi * flow.alpha_psi * K + G);
     const double flow_scale = G / root_j2;
-    const double volumetric_flow = 3.0 * K * alpha_psi;
-    rate.xx -= multiplier_rate * (volumetric_flow + flow_scale * s.xx);
-    rate.yy -= multiplier_rate * (volumetric_flow + flow_scale * s.yy);
-    rate.xy -= multiplier_rate * flow_scale * s.xy;
-    rate.zz -= multiplier_rate * (volumetric_flow + flow_scale * s.zz);
-    state.plastic_strain += dt * multiplier_rate;
-    // ε̇_v^p = tr(λ̇ ∂g/∂σ) = 3 α_ψ λ̇ (docs/method.md §8b)
-    state.plastic_volumetric_strain += dt * 3.0 * alpha_psi * multiplier_rate;
+    const double volumetric_flow = 3.0 * K * flow.alpha_psi;
+    rate.xx -= flow.multiplier_rate * (volumetric_flow + flow_scale * s.xx);
+    rate.yy -= flow.multiplier_rate * (volumetric_flow + flow_scale * s.yy);
+    rate.xy -= flow.multiplier_rate * flow_scale * s.xy;
+    rate.zz -= flow.multiplier_rate * (volumetric_flow + flow_scale * s.zz);
   }
+  return rate;
+}
 
+// One forward-Euler step of eq. 8.1 and the return to the surface (docs/method.md §8).
+StressComponents DruckerPrager::euler_step(const StressComponents& sigma, const Mat2& strain_rate,
+                                           double spin, double dt, MaterialState& state) const {
+  PlasticFlow flow;
+  const StressComponents rate = stress_rate(sigma, strain_rate, spin, dt, state, flow);
+  state.plastic_strain += dt * flow.multiplier_rate;
+  // ε̇_v^p = tr(λ̇ ∂g/∂σ) = 3 α_ψ λ̇ (docs/method.md §8b)
+  state.plastic_volumetric_strain += dt * 3.0 * flow.alpha_psi * flow.multiplier_rate;
+  return return_to_yield_surface({sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
+                                  sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz},
+                                 state);
+}
+
+// eq. 7a.3: the elastic trial σ_tr = σ + Δt σ̇^e(σ), then, if f(σ_tr) > 0, the backward-Euler
+// return along the plastic potential's gradient at the end point. For the cone that gradient is
+// the trial's (the return keeps s's direction and shifts I1), so the return is closed-form:
+//   Δλ = f(σ_tr) / (G + 9 K α_φ α_ψ),  σ = σ_tr − Δλ (G s_tr/√J2_tr + 3 K α_ψ I).
+// With the critical-state cut-off α_ψ is mobilised so that 3 α_ψ Δλ fits the room left
+// (eq. 8b.3 with Δt N replaced by f(σ_tr)). A return that would pass the apex ends there, by
+// the tension cracking and scaling of §8.
+StressComponents DruckerPrager::backward_euler_step(const StressComponents& sigma,
+                                                    const Mat2& strain_rate, double spin,
+                                                    double dt, MaterialState& state) const {
+  const double G = shear_;
+  const double K = bulk_;
+  StressComponents rate = elastic_stress_rate(sigma, strain_rate, spin, G, K);
   const StressComponents trial{sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
                                sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz};
-  return to_stress(return_to_yield_surface(trial, state));
+  const StressComponents s = deviator_of(trial);
+  const double root_j2 = root_j2_of(s);
+  const double f = root_j2 + constants_.alpha_phi * trial.trace() - constants_.k_c;
+  if (f <= 0.0 || root_j2 <= 0.0) return return_to_yield_surface(trial, state);
+  const double a_phi = constants_.alpha_phi;
+  double a_psi = constants_.alpha_psi;
+  if (a_psi > 0.0 && volumetric_strain_limit_ != kNoVolumetricStrainLimit) {
+    const double room = volumetric_strain_limit_ - state.plastic_volumetric_strain;
+    if (room <= 0.0) {
+      a_psi = 0.0;
+    } else if (3.0 * a_psi * f / (G + 9.0 * K * a_phi * a_psi) > room) {
+      a_psi = room * G / (3.0 * f - 9.0 * room * a_phi * K);
+    }
+  }
+  const double multiplier = f / (G + 9.0 * K * a_phi * a_psi);
+  const double deviator_scale = 1.0 - multiplier * G / root_j2;
+  if (deviator_scale < 0.0) return return_to_yield_surface(trial, state);  // past the apex
+  const double mean = trial.trace() / 3.0 - 3.0 * K * a_psi * multiplier;
+  state.plastic_strain += multiplier;
+  state.plastic_volumetric_strain += 3.0 * a_psi * multiplier;
+  return {deviator_scale * s.xx + mean, deviator_scale * s.yy + mean, deviator_scale * s.xy,
+          deviator_scale * s.zz + mean};
+}
+
+Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, double spin, double dt,
+                             MaterialState& state) const {
+  const StressComponents sigma = components(stress);
+  if (stress_integration() == StressIntegration::ForwardEuler) {
+    return to_stress(euler_step(sigma, strain_rate, spin, dt, state));
+  }
+  if (stress_integration() == StressIntegration::BackwardEulerReturn) {
+    return to_stress(backward_euler_step(sigma, strain_rate, spin, dt, state));
+  }
+  // eq. 7a.2: the rate again at the half-step stress, returned to the surface on a scratch copy
+  // of the state; the step and the plastic strains take the midpoint's rate.
+  PlasticFlow flow;
+  StressComponents rate = stress_rate(sigma, strain_rate, spin, dt, state, flow);
+  MaterialState scratch = state;
+  const StressComponents half = return_to_yield_surface(
+      {sigma.xx + 0.5 * dt * rate.xx, sigma.yy + 0.5 * dt * rate.yy,
+       sigma.xy + 0.5 * dt * rate.xy, sigma.zz + 0.5 * dt * rate.zz},
+      scratch);
+  rate = stress_rate(half, strain_rate, spin, dt, state, flow);
+  state.plastic_strain += dt * flow.multiplier_rate;
+  state.plastic_volumetric_strain += dt * 3.0 * flow.alpha_psi * flow.multiplier_rate;
+  return to_stress(return_to_yield_surface({sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
+                                            sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz},
+                                           state));
 }
 
 StressComponents DruckerPrager::return_to_yield_surface(StressComponents c,

@@ -46,6 +46,19 @@ class DruckerPrager final : public Material {
   // else 0; s:ε̇ and tr(ε̇) from the strain rate. λ̇ = max(N, 0)/(9 α_φ α_ψ K + G).
   double plastic_multiplier_numerator(double i1, double root_j2, double s_dot_rate,
                                       double volumetric_rate) const;
+  // The plastic flow of a stress rate: λ̇ and the mobilised α_ψ (both 0 when elastic).
+  struct PlasticFlow {
+    double multiplier_rate = 0.0;
+    double alpha_psi = 0.0;
+  };
+  // σ̇ at σ: the Jaumann-rate elastic part and, while loading on the surface, the plastic
+  // corrector (docs/method.md §8); `flow` gets its λ̇ and α_ψ.
+  StressComponents stress_rate(const StressComponents& sigma, const Mat2& strain_rate, double spin,
+                               double dt, const MaterialState& state, PlasticFlow& flow) const;
+  StressComponents backward_euler_step(const StressComponents& sigma, const Mat2& strain_rate,
+                                       double spin, double dt, MaterialState& state) const;
+  StressComponents euler_step(const StressComponents& sigma, const Mat2& strain_rate, double spin,
+                              double dt, MaterialState& state) const;
   // Bui 2008 return mapping: tension cracking, then deviatoric stress scaling.
   StressComponents return_to_yield_surface(StressComponents stress, MaterialState& state) const;
 

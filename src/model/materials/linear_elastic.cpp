@@ -14,7 +14,11 @@ double LinearElastic::wave_speed() const { return std::sqrt(moduli_.p_wave() / d
 Stress LinearElastic::update(const Stress& stress, const Mat2& strain_rate, double spin, double dt,
                              MaterialState&) const {
   const StressComponents sigma = components(stress);
-  const StressComponents rate = elastic_stress_rate(sigma, strain_rate, spin, shear_, bulk_);
+  StressComponents rate = elastic_stress_rate(sigma, strain_rate, spin, shear_, bulk_);
+  if (stress_integration() == StressIntegration::Midpoint) {
+    // eq. 7a.1: the rate again at σ + ½Δt σ̇; only the Jaumann terms depend on σ, linearly.
+    rate = add_jaumann_rotation(rate, scaled(rate, 0.5 * dt), spin);
+  }
   return to_stress({sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy, sigma.xy + dt * rate.xy,
                     sigma.zz + dt * rate.zz});
 }

@@ -25,6 +25,20 @@ class LinearElastic final : public Material {
 // σ·ω̇ᵀ + ω̇·σ with ω̇ = [[0, ω], [−ω, 0]] (σzz does not rotate in plane strain), plus
 // 2G ė + K tr(ε̇) I with ė = ε̇ − ⅓ tr(ε̇) I; ε̇zz = 0, so ė_zz = −⅓ tr(ε̇). G is the shear
 // and K the bulk modulus.
+// The Jaumann terms of a rate at σ, [[2ω σxy, ω(σyy − σxx)], [·, −2ω σxy]] (docs/method.md §7),
+// added to `rate`.
+inline StressComponents add_jaumann_rotation(StressComponents rate, const StressComponents& sigma,
+                                             double spin) {
+  rate.xx += 2.0 * spin * sigma.xy;
+  rate.yy -= 2.0 * spin * sigma.xy;
+  rate.xy += spin * (sigma.yy - sigma.xx);
+  return rate;
+}
+
+inline StressComponents scaled(const StressComponents& c, double factor) {
+  return {factor * c.xx, factor * c.yy, factor * c.xy, factor * c.zz};
+}
+
 inline StressComponents elastic_stress_rate(const StressComponents& sigma, const Mat2& strain_rate,
                                             double spin, double G, double K) {
   const double exx = strain_rate(0, 0), eyy = strain_rate(1, 1), exy = strain_rate(0, 1);

@@ -10,6 +10,20 @@
 
 namespace sphwall {
 
+// How a material advances σ over a step with the step's ε̇ and ω held (docs/method.md §7a):
+// the elastic trial and the backward-Euler return (the default), forward Euler of the
+// continuum's elastic–plastic rate and then the return (Bui et al. 2008, the scheme before
+// step 19), or the explicit midpoint rule of that rate. Measured in the README's time-step
+// section.
+enum class StressIntegration { ForwardEuler, Midpoint, BackwardEulerReturn };
+
+// time.stress_integration's names: return_mapping, forward_euler, midpoint.
+inline StressIntegration stress_integration_named(std::string_view name) {
+  if (name == "midpoint") return StressIntegration::Midpoint;
+  if (name == "forward_euler") return StressIntegration::ForwardEuler;
+  return StressIntegration::BackwardEulerReturn;
+}
+
 class Material {
  public:
   virtual ~Material() = default;
@@ -17,13 +31,20 @@ class Material {
   virtual double density() const = 0;
   // Fastest elastic wave speed, which limits the explicit time step (docs/method.md §17).
   virtual double wave_speed() const = 0;
-  // σ ← σ + Δt σ̇(ε̇, ω̇) followed by any return to the admissible set.
+  // σ ← σ + Δt σ̇(ε̇, ω̇) followed by any return to the admissible set, σ̇ taken where the
+  // stress integration says (stress_integration()).
   virtual Stress update(const Stress& stress, const Mat2& strain_rate, double spin, double dt,
                         MaterialState& state) const = 0;
   // Strength reduction (docs/method.md §24): from now on the strength of the scene's
   // parameters divided by `factor` (c/F, tan φ/F), F = 1 the scene's own. False, and nothing
   // changed, for a model without a strength.
   virtual bool reduce_strength(double /*factor*/) { return false; }
+
+  void set_stress_integration(StressIntegration integration) { integration_ = integration; }
+  StressIntegration stress_integration() const { return integration_; }
+
+ private:
+  StressIntegration integration_ = StressIntegration::BackwardEulerReturn;
 };
 
 // Elastic constants shared by the models.

@@ -8,7 +8,7 @@ namespace sphwall {
 
 ArtificialViscosity artificial_viscosity(const Scene& scene) {
   const Section s = scene.section("artificial_viscosity");
-  return {s.real("alpha"), s.real("beta")};
+  return {s.real("alpha"), s.real("beta"), s.text("velocity") == "predicted"};
 }
 
 namespace {
@@ -16,6 +16,10 @@ namespace {
 void declare(Declarations& d) {
   d.real("alpha", "-", "0.1", {0.0, 10.0}, "linear coefficient α of Monaghan's viscosity");
   d.real("beta", "-", "0.0", {0.0, 10.0}, "quadratic coefficient β of Monaghan's viscosity");
+  d.add("velocity", ParamType::Choice, "-", "\"predicted\"",
+        "the velocities v_ij is taken from: predicted to the force's time, v + ½Δt a (second "
+        "order in dt), or the half step's (first order; docs/method.md §16)")
+      .choices = {"predicted", "half_step"};
 }
 
 // Listed, the viscosity is a term of the soil's forces pass (soil_pair_passes.cpp); only with

@@ -3,7 +3,8 @@
 //   Π_ij = (−α c̄_ij μ_ij + β μ_ij²) / ρ̄_ij  when v_ij·x_ij < 0, else 0,
 //   μ_ij = h v_ij·x_ij / (r² + 0.01 h²).
 // A term of the forces pass (pair_pass.hpp, soil_pair_passes.cpp), on soil and dummy partners
-// alike (docs/method.md §5).
+// alike (docs/method.md §5). v_ij is taken at the force's time: from the predicted velocities
+// v^{n+½} + ½Δt a^n (eq. 16.1), or, as before step 19, from the half-step ones.
 #pragma once
 
 #include <algorithm>
@@ -15,7 +16,9 @@ namespace sphwall {
 
 class ArtificialViscosity {
  public:
-  ArtificialViscosity(double alpha, double beta) : alpha_(alpha), beta_(beta) {}
+  ArtificialViscosity(double alpha, double beta, bool predicted_velocity = true)
+      : alpha_(alpha), beta_(beta), predicted_velocity_(predicted_velocity) {}
+  bool reads_predicted_velocity() const { return predicted_velocity_; }
 
   // Π_ij for one pair. Approaching pairs only: μ = 0 (and so Π = 0) when v_ij·x_ij ≥ 0, written
   // without a branch, which neighbour rows would mispredict half the time. With
@@ -34,18 +37,20 @@ class ArtificialViscosity {
    public:
     Row(StepContext& ctx, const ArtificialViscosity& av, std::size_t i)
         : p_(ctx.particles),
-          dummy_velocity_(ctx.boundary_pair_velocity),
+          velocity_(av.predicted_velocity_ ? *ctx.predicted_velocity : p_.velocity),
+          dummy_velocity_(av.predicted_velocity_ ? *ctx.boundary_pair_predicted_velocity
+                                                 : ctx.boundary_pair_velocity),
           alpha_(av.alpha_),
           beta_(av.beta_),
           h_(ctx.kernel.smoothing_length()),
           i_(i),
-          vi_(p_.velocity[i]),
+          vi_(velocity_[i]),
           ci_(p_.sound_speed[i]),
           rhoi_(p_.density[i]) {}
     void inner(int j, std::size_t, const Vec2& xij, const Vec2& grad) {
       const double c = 0.5 * (ci_ + p_.sound_speed[j]);
       const double rho = 0.5 * (rhoi_ + p_.density[j]);
-      add(p_.mass[j] * pi(alpha_, beta_, xij, vi_ - p_.velocity[j], c, rho, h_), grad);
+      add(p_.mass[j] * pi(alpha_, beta_, xij, vi_ - velocity_[j], c, rho, h_), grad);
     }
     // Returns the dummy's share of a_i (pair_pass.hpp: the dummy's owner takes it back).
     Vec2 boundary(int, std::size_t k, const Vec2& xij, const Vec2& grad) {
@@ -62,6 +67,7 @@ class ArtificialViscosity {
       return {-x, -y};
     }
     ParticleSet& p_;
+    const std::vector<Vec2>& velocity_;
     const std::vector<Vec2>& dummy_velocity_;
     double alpha_, beta_, h_;
     std::size_t i_;
@@ -79,6 +85,7 @@ class ArtificialViscosity {
  private:
   double alpha_;
   double beta_;
+  bool predicted_velocity_;
 };
 
 // The term with the scene's [artificial_viscosity] coefficients.

@@ -64,6 +64,16 @@ constexpr bool reads_kernel_values() {
   }
 }
 
+// Whether a term's rows read the predicted velocities (StepContext::predicted_velocity).
+template <class Term>
+bool reads_predicted_velocity(const Term& term) {
+  if constexpr (requires { term.reads_predicted_velocity(); }) {
+    return term.reads_predicted_velocity();
+  } else {
+    return false;
+  }
+}
+
 template <class Term>
 void begin_prepare(Term& term, StepContext& ctx) {
   if constexpr (requires { term.begin_prepare(ctx); }) term.begin_prepare(ctx);
@@ -119,7 +129,10 @@ class PairPass final : public Effect {
             .runs_in_blocks = phase_ == Phase::Rates,
             .runs_stress_update = runs_stress_update_,
             .prepares_after_stress_update = phase_ == Phase::Forces && kPreparesParticles,
-            .writes_dummy_pair_forces = kReacts};
+            .writes_dummy_pair_forces = kReacts,
+            .reads_predicted_velocity = reads_predicted_velocity(first_) ||
+                                        reads_predicted_velocity(second_) ||
+                                        reads_predicted_velocity(third_)};
   }
   // The terms, as built (for tests and measurement).
   const First& first() const { return first_; }
