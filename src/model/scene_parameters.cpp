@@ -33,7 +33,7 @@ std::vector<ParamSpec> scene_parameters(const std::vector<std::string>& effect_n
          "simulated time between particle frames (VTU)");
   b.real("time.series_interval", "s", "0.001", {0.0, 1e5},
          "simulated time between rows of the time series; 0: every step");
-  b.real("time.cfl", "-", "0.1", {0.0, 0.5, true}, "Courant number C in dt = C h / (c + |v|max)");
+  b.real("time.cfl", "-", "0.1", {0.0, 1.0, true}, "Courant number C in dt = C h / (c + |v|max)");
   b.add("time.stress_integration", T::Choice, "-", "\"return_mapping\"",
         "how the soil's stress advances over a step: return_mapping (elastic trial, "
         "backward-Euler return), forward_euler (Bui et al. 2008's elastic-plastic rate, then "

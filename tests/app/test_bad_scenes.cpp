@@ -63,9 +63,9 @@ TEST(BadOverride, ValueOutOfRangeNamesTheSetArgument) {
   const fs::path scene = testing::source_dir() / "cases" / "verification" / "geostatic_column.toml";
   const fs::path out = testing::scratch_dir("bad_override");
   const auto result = run_sphwall("run " + scene.string() + " -o " + out.string() +
-                                  " --set time.cfl=0.9");
+                                  " --set time.cfl=1.5");
   EXPECT_EQ(result.exit_code, contract::kBadInput);
-  EXPECT_NE(result.output.find("--set time.cfl=0.9:1:10: error: 'time.cfl' = 0.9 is outside"),
+  EXPECT_NE(result.output.find("--set time.cfl=1.5:1:10: error: 'time.cfl' = 1.5 is outside"),
             std::string::npos)
       << result.output;
   EXPECT_FALSE(fs::exists(out));

@@ -170,15 +170,16 @@ TEST(Stability, GeostaticColumnDoesNotCreepInTenSeconds) {
   EXPECT_LT(last, second);
 }
 
-// The largest Courant number the parameter table allows (time.cfl ≤ 0.5) on the column
-// collapse at dx = 8 mm: the run stays healthy, comes to rest and deposits as at C = 0.2.
+// The largest Courant number the parameter table allows (time.cfl ≤ 1, 1.87 times below the
+// leapfrog's linear limit: README, "The time step") on the column collapse at dx = 8 mm: the
+// run stays healthy, comes to rest and deposits as at C = 0.2.
 TEST(Stability, LargestAllowedCflNumber) {
   const std::string sets = "--set sph.dx=0.008";
   const auto s =
-      run_healthy("validation/column_collapse.toml", "cfl_max", sets + " --set time.cfl=0.5");
+      run_healthy("validation/column_collapse.toml", "cfl_max", sets + " --set time.cfl=1.0");
   const auto ref =
       run_healthy("validation/column_collapse.toml", "cfl_ref", sets + " --set time.cfl=0.2");
-  EXPECT_LT(s[keys::kSteps].get<double>(), 0.45 * ref[keys::kSteps].get<double>());
+  EXPECT_LT(s[keys::kSteps].get<double>(), 0.22 * ref[keys::kSteps].get<double>());
   const auto& v = s[keys::kValidation];
   const auto& r = ref[keys::kValidation];
   EXPECT_LT(v["kinetic_energy_final_over_peak"].get<double>(), 1e-3);

@@ -74,7 +74,7 @@ TEST(Study, GeostaticErrorFallsWithDxAndTheOrderIsMeasured) {
 }
 
 // Two spacings run, and the study says that an uncertainty needs three; one spacing, spacings
-// that do not fall, and a varied Courant number outside the parameter table's (0, 0.5] are
+// that do not fall, and a varied Courant number outside the parameter table's (0, 1] are
 // refused before anything runs (exit 2, naming the argument).
 TEST(Study, TwoSpacingsRunAndSayAnUncertaintyNeedsThree) {
   const auto scene = testing::source_dir() / "cases" / "verification" / "geostatic_column.toml";
@@ -122,7 +122,7 @@ TEST(Study, RefusesBadSpacingsAndACourantSeriesOutOfRange) {
       {"--refine 0.1", "--refine"},
       {"--refine 0.1,0.05,0.05", "does not fall below"},
       {"--refine 0.05,0.1,0.025", "does not fall below"},
-      {"--refine 0.1,0.05,0.025 --vary cfl=0.2,0.7", "--vary cfl=0.2,0.7"}};
+      {"--refine 0.1,0.05,0.025 --vary cfl=0.2,1.2", "--vary cfl=0.2,1.2"}};
   int k = 0;
   for (const auto& [arguments, named] : cases) {
     const auto out = testing::scratch_dir("study_bad_refine_" + std::to_string(k++));
