@@ -110,7 +110,8 @@ StressComponents DruckerPrager::stress_rate(const StressComponents& sigma, const
   return rate;
 }
 
-// One forward-Euler step of eq. 8.1 and the return to the surface (docs/method.md §8).
+// One forward-Euler step of the rate of docs/method.md §8 and the return to the surface (§7a,
+// forward_euler).
 StressComponents DruckerPrager::euler_step(const StressComponents& sigma, const Mat2& strain_rate,
                                            double spin, double dt, MaterialState& state) const {
   PlasticFlow flow;
@@ -118,9 +119,7 @@ StressComponents DruckerPrager::euler_step(const StressComponents& sigma, const 
   state.plastic_strain += dt * flow.multiplier_rate;
   // ε̇_v^p = tr(λ̇ ∂g/∂σ) = 3 α_ψ λ̇ (docs/method.md §8b)
   state.plastic_volumetric_strain += dt * 3.0 * flow.alpha_psi * flow.multiplier_rate;
-  return return_to_yield_surface({sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
-                                  sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz},
-                                 state);
+  return return_to_yield_surface(advanced(sigma, rate, dt), state);
 }
 
 // eq. 7a.3: the elastic trial σ_tr = σ + Δt σ̇^e(σ), then, if f(σ_tr) > 0, the backward-Euler
@@ -135,9 +134,8 @@ StressComponents DruckerPrager::backward_euler_step(const StressComponents& sigm
                                                     double dt, MaterialState& state) const {
   const double G = shear_;
   const double K = bulk_;
-  StressComponents rate = elastic_stress_rate(sigma, strain_rate, spin, G, K);
-  const StressComponents trial{sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
-                               sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz};
+  const StressComponents trial =
+      advanced(sigma, elastic_stress_rate(sigma, strain_rate, spin, G, K), dt);
   const StressComponents s = deviator_of(trial);
   const double root_j2 = root_j2_of(s);
   const double f = root_j2 + constants_.alpha_phi * trial.trace() - constants_.k_c;
@@ -176,16 +174,11 @@ Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, doub
   PlasticFlow flow;
   StressComponents rate = stress_rate(sigma, strain_rate, spin, dt, state, flow);
   MaterialState scratch = state;
-  const StressComponents half = return_to_yield_surface(
-      {sigma.xx + 0.5 * dt * rate.xx, sigma.yy + 0.5 * dt * rate.yy,
-       sigma.xy + 0.5 * dt * rate.xy, sigma.zz + 0.5 * dt * rate.zz},
-      scratch);
+  const StressComponents half = return_to_yield_surface(advanced(sigma, rate, 0.5 * dt), scratch);
   rate = stress_rate(half, strain_rate, spin, dt, state, flow);
   state.plastic_strain += dt * flow.multiplier_rate;
   state.plastic_volumetric_strain += dt * 3.0 * flow.alpha_psi * flow.multiplier_rate;
-  return to_stress(return_to_yield_surface({sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy,
-                                            sigma.xy + dt * rate.xy, sigma.zz + dt * rate.zz},
-                                           state));
+  return to_stress(return_to_yield_surface(advanced(sigma, rate, dt), state));
 }
 
 StressComponents DruckerPrager::return_to_yield_surface(StressComponents c,

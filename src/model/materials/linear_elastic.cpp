@@ -19,8 +19,7 @@ Stress LinearElastic::update(const Stress& stress, const Mat2& strain_rate, doub
     // eq. 7a.1: the rate again at σ + ½Δt σ̇; only the Jaumann terms depend on σ, linearly.
     rate = add_jaumann_rotation(rate, scaled(rate, 0.5 * dt), spin);
   }
-  return to_stress({sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy, sigma.xy + dt * rate.xy,
-                    sigma.zz + dt * rate.zz});
+  return to_stress(advanced(sigma, rate, dt));
 }
 
 MaterialComponent linear_elastic_material() {

@@ -39,6 +39,13 @@ inline StressComponents scaled(const StressComponents& c, double factor) {
   return {factor * c.xx, factor * c.yy, factor * c.xy, factor * c.zz};
 }
 
+// σ + Δt σ̇, component by component.
+inline StressComponents advanced(const StressComponents& sigma, const StressComponents& rate,
+                                 double dt) {
+  return {sigma.xx + dt * rate.xx, sigma.yy + dt * rate.yy, sigma.xy + dt * rate.xy,
+          sigma.zz + dt * rate.zz};
+}
+
 inline StressComponents elastic_stress_rate(const StressComponents& sigma, const Mat2& strain_rate,
                                             double spin, double G, double K) {
   const double exx = strain_rate(0, 0), eyy = strain_rate(1, 1), exy = strain_rate(0, 1);
