@@ -31,6 +31,11 @@ struct StepContext {
   std::vector<Vec2>& boundary_pair_acceleration;
   double time;
   double dt;
+  // The stable step this step was taken from, before the cap at the next output time
+  // (docs/method.md §17): dt itself except on the short step that lands on an output time.
+  // The time scale of a penalty force, whose acceleration also drives the next, full step's
+  // first half kick.
+  double stable_dt = 0.0;
   // The soil's velocity predicted to the end of the step, v^{n+½} + ½Δt a^n, for the Forces
   // phase's velocity-dependent terms (docs/method.md §16, eq. 16.1), and the dummy velocity of
   // each entry of neighbours.boundary from it, filled in the Prepare phase by the boundary

@@ -124,6 +124,7 @@ void TimeLoop::check_write_order() const {
 StepContext TimeLoop::context(double dt) {
   StepContext ctx{particles_,           neighbours_, *kernel_, boundary_pair_velocity_,
                   boundary_pair_acceleration_, time_,      dt};
+  ctx.stable_dt = dt > 0.0 ? std::max(dt, next_dt_) : dt;
   if (predicts_velocity_) {
     ctx.predicted_velocity = &predicted_velocity_;
     ctx.boundary_pair_predicted_velocity = &boundary_pair_predicted_velocity_;

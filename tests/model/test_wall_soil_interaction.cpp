@@ -36,14 +36,16 @@ struct Contact {
   Vec2 at;            // where it was placed
 
   const ParticleSet& p() const { return sim->particles; }
-  // The wall's Forces phase alone, from zero accelerations, with time step Δt.
-  void forces() {
+  // The wall's Forces phase alone, from zero accelerations, with time step Δt (a step cut
+  // short, to land on an output time, is `dt` below the stable step kDt it was taken from).
+  void forces(double dt = kDt) {
     ParticleSet& particles = sim->particles;
     std::vector<Vec2> pair_velocity(sim->loop->neighbours().boundary.total(), Vec2::Zero());
     // No pair term has run: the dummies gave the soil nothing, only the contact acts.
     std::vector<Vec2> pair_acceleration(pair_velocity.size(), Vec2::Zero());
     StepContext ctx{particles,         sim->loop->neighbours(), sim->loop->kernel(), pair_velocity,
-                    pair_acceleration, sim->loop->time(),       kDt};
+                    pair_acceleration, sim->loop->time(),       dt};
+    ctx.stable_dt = kDt;
     for (auto& e : sim->loop->effects()) {
       if (e.effect->capabilities().uses(Phase::Prepare)) e.effect->prepare(ctx);
     }
@@ -83,6 +85,17 @@ Contact place(double d, const Vec2& v, const std::vector<std::string>& sets = {}
 // the face: the forces on soil and wall sum to zero, and so do their moments about the wall's
 // centre of mass. The other particles, all at least dx/2 from the face, feel nothing, and
 // neither does a particle placed beyond d0.
+// On a step cut short to land on an output time (Δt = kDt/1000 here), the push is the stable
+// step's, 2 m (d0 − d)/kDt² (docs/method.md §12): the short step's own 1/Δt², a million times
+// larger, drove the next full step's first half kick and flung a particle out of a wall case.
+TEST(WallSoilInteraction, AShortStepBeforeAnOutputTimePushesWithTheStableStep) {
+  const double d = 0.1 * kDx;
+  Contact c = place(d, Vec2::Zero());
+  c.forces(1e-3 * kDt);
+  const Vec2 expected = 2.0 * (kD0 - d) / (kDt * kDt) * kNormal;
+  EXPECT_LT((c.p().acceleration[c.i] - expected).norm(), 1e-9 * expected.norm());
+}
+
 TEST(WallSoilInteraction, PenaltyPushesOutAndTheWallTakesTheOppositeForce) {
   const double d = 0.1 * kDx;
   Contact c = place(d, Vec2::Zero());

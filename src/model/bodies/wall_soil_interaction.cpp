@@ -50,7 +50,11 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
     const Vec2 normal = edge.outward_normal;  // out of the wall, into the soil
     const double signed_distance =
         point_in_polygon(outline, p.position[i]) ? -edge.distance : edge.distance;
-    Vec2 contact = penalty_force(p.mass[i], signed_distance, normal, contact_distance_, dt);
+    // On the short step that lands on an output time the penalty takes the stable step's time
+    // scale: its acceleration also drives the next, full step's first half kick, and 1/Δt² of
+    // the short step would fling the particle out (a 2,300 times too large push was seen).
+    Vec2 contact =
+        penalty_force(p.mass[i], signed_distance, normal, contact_distance_, ctx.stable_dt);
     const double normal_load = (on_soil + contact).dot(normal);
     const bool resists_shear = soil_friction_ > 0.0 || shear_capacity_ > 0.0;
     if (resists_shear && normal_load > 0.0 && dt > 0.0) {
