@@ -3,9 +3,11 @@
 #include "model/scene_parameters.hpp"
 
 #include <limits>
+#include <string>
 
 #include "core/kernel.hpp"
 #include "model/catalogue.hpp"
+#include "model/materials/material.hpp"
 #include "model/initial_stress.hpp"
 #include "model/particle_builder.hpp"
 
@@ -34,11 +36,14 @@ std::vector<ParamSpec> scene_parameters(const std::vector<std::string>& effect_n
   b.real("time.series_interval", "s", "0.001", {0.0, 1e5},
          "simulated time between rows of the time series; 0: every step");
   b.real("time.cfl", "-", "0.1", {0.0, 1.0, true}, "Courant number C in dt = C h / (c + |v|max)");
-  b.add("time.stress_integration", T::Choice, "-", "\"return_mapping\"",
-        "how the soil's stress advances over a step: return_mapping (elastic trial, "
-        "backward-Euler return), forward_euler (Bui et al. 2008's elastic-plastic rate, then "
-        "the return) or midpoint (of that rate) (docs/method.md §7a)")
-      .choices = {"return_mapping", "forward_euler", "midpoint"};
+  {
+    auto& s = b.add("time.stress_integration", T::Choice, "-",
+                    "\"" + std::string(kStressIntegrationNames.front().first) + "\"",
+                    "how the soil's stress advances over a step: return_mapping (elastic trial, "
+                    "backward-Euler return), forward_euler (Bui et al. 2008's elastic-plastic "
+                    "rate, then the return) or midpoint (of that rate) (docs/method.md §7a)");
+    for (const auto& named : kStressIntegrationNames) s.choices.emplace_back(named.first);
+  }
   b.real("time.checkpoint_interval", "s", "0.0", {0.0, 1e5},
          "simulated time between restart checkpoints (OUT/checkpoint.h5); 0: with every frame");
 

@@ -59,15 +59,13 @@ TEST(DruckerPrager, YieldFunctionOfAHandState) {
   EXPECT_NEAR(drucker_prager_yield(s, kAlpha, kCohesionTerm), -42169.93824651943, 1e-8);
 }
 
-TEST(DruckerPrager, ElasticInsideTheSurfaceMatchesLinearElastic) {
-  // The state above (f = −42 kPa) with ε̇ = [[1e-3, 2e-4], [2e-4, −5e-4]], ω̇xy = 1e-3, Δt = 1e-4.
-  // Jaumann [[2ω̇σxy, ω̇(σyy−σxx)], [·, −2ω̇σxy]] = [[8, 30], [30, −8]] Pa/s.
-  // tr ε̇ = 5e-4: K tr ε̇ = 2500; 2G ė = 6e6·(8.333e-4, −6.667e-4, −1.667e-4 zz, 2e-4 xy)
-  //   = (5000, −4000, −1000, 1200).
-  // σ̇ = (8 + 5000 + 2500, −8 − 4000 + 2500, −1000 + 2500, 30 + 1200) = (7508, −1508, 1500, 1230),
-  // so σ ← σ + 1e-4 σ̇ = (−119999.2492, −90000.1508, −99999.85, 4000.123).
-  const DruckerPrager m = soil(10.0);
-  const LinearElastic elastic(kDensity, kModuli);
+// One step of the elastic state below (f = −42 kPa) under `integration`, by the soil and by the
+// linear-elastic material; the soil must not yield and must give the elastic stress bit for bit.
+Stress elastic_step_inside_the_surface(StressIntegration integration) {
+  DruckerPrager m = soil(10.0);
+  LinearElastic elastic(kDensity, kModuli);
+  m.set_stress_integration(integration);
+  elastic.set_stress_integration(integration);
   const Stress start = make_stress(-120e3, -90e3, -100e3, 4e3);
   const Mat2 rate = make_rate(1e-3, -5e-4, 2e-4);
   MaterialState state;
@@ -76,12 +74,27 @@ TEST(DruckerPrager, ElasticInsideTheSurfaceMatchesLinearElastic) {
   const Stress expected = elastic.update(start, rate, 1e-3, 1e-4, elastic_state);
   EXPECT_EQ(out.plane, expected.plane);
   EXPECT_EQ(out.zz, expected.zz);
-  EXPECT_NEAR(out.plane(0, 0), -119999.2492, 1e-8);
-  EXPECT_NEAR(out.plane(1, 1), -90000.1508, 1e-8);
-  EXPECT_NEAR(out.zz, -99999.85, 1e-8);
-  EXPECT_NEAR(out.plane(0, 1), 4000.123, 1e-8);
-  EXPECT_NEAR(out.plane(1, 0), 4000.123, 1e-8);
+  EXPECT_EQ(out.plane(0, 1), out.plane(1, 0));
   EXPECT_EQ(state.plastic_strain, 0.0);
+  return out;
+}
+
+TEST(DruckerPrager, ElasticInsideTheSurfaceMatchesLinearElastic) {
+  // The state above (f = −42 kPa) with ε̇ = [[1e-3, 2e-4], [2e-4, −5e-4]], ω̇xy = 1e-3, Δt = 1e-4.
+  // Jaumann [[2ω̇σxy, ω̇(σyy−σxx)], [·, −2ω̇σxy]] = [[8, 30], [30, −8]] Pa/s.
+  // tr ε̇ = 5e-4: K tr ε̇ = 2500; 2G ė = 6e6·(8.333e-4, −6.667e-4, −1.667e-4 zz, 2e-4 xy)
+  //   = (5000, −4000, −1000, 1200).
+  // σ̇ = (8 + 5000 + 2500, −8 − 4000 + 2500, −1000 + 2500, 30 + 1200) = (7508, −1508, 1500, 1230),
+  // so σ ← σ + 1e-4 σ̇ = (−119999.2492, −90000.1508, −99999.85, 4000.123), by the default step
+  // (the elastic trial is the whole step) and by forward Euler alike.
+  for (const auto integration :
+       {StressIntegration::BackwardEulerReturn, StressIntegration::ForwardEuler}) {
+    const Stress out = elastic_step_inside_the_surface(integration);
+    EXPECT_NEAR(out.plane(0, 0), -119999.2492, 1e-8);
+    EXPECT_NEAR(out.plane(1, 1), -90000.1508, 1e-8);
+    EXPECT_NEAR(out.zz, -99999.85, 1e-8);
+    EXPECT_NEAR(out.plane(0, 1), 4000.123, 1e-8);
+  }
 }
 
 TEST(DruckerPrager, TheMidpointRuleTakesTheJaumannTermsAtTheHalfStep) {
@@ -89,23 +102,11 @@ TEST(DruckerPrager, TheMidpointRuleTakesTheJaumannTermsAtTheHalfStep) {
   // σ½ = σ + ½Δt σ̇ = (−119999.6246, −90000.0754, −99999.925, 4000.0615); its Jaumann terms
   // 2ω̇σxy = 8.000123, ω̇(σyy − σxx) = 29.9995492 replace 8 and 30, so
   // σ ← (−119999.2491999877, −90000.1508000123, −99999.85, 4000.12299995492).
-  DruckerPrager m = soil(10.0);
-  LinearElastic elastic(kDensity, kModuli);
-  m.set_stress_integration(StressIntegration::Midpoint);
-  elastic.set_stress_integration(StressIntegration::Midpoint);
-  const Stress start = make_stress(-120e3, -90e3, -100e3, 4e3);
-  const Mat2 rate = make_rate(1e-3, -5e-4, 2e-4);
-  MaterialState state;
-  MaterialState elastic_state;
-  const Stress out = m.update(start, rate, 1e-3, 1e-4, state);
-  const Stress expected = elastic.update(start, rate, 1e-3, 1e-4, elastic_state);
-  EXPECT_EQ(out.plane, expected.plane);
-  EXPECT_EQ(out.zz, expected.zz);
+  const Stress out = elastic_step_inside_the_surface(StressIntegration::Midpoint);
   EXPECT_NEAR(out.plane(0, 0), -119999.2491999877, 1e-8);
   EXPECT_NEAR(out.plane(1, 1), -90000.1508000123, 1e-8);
   EXPECT_NEAR(out.zz, -99999.85, 1e-8);
   EXPECT_NEAR(out.plane(0, 1), 4000.12299995492, 1e-8);
-  EXPECT_EQ(state.plastic_strain, 0.0);
 }
 
 TEST(DruckerPrager, PlasticLoadingStaysOnTheSurface) {

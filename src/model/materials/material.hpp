@@ -2,9 +2,11 @@
 // particle and the time step, it returns the new stress and updates the particle's own state.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "core/types.hpp"
 
@@ -17,11 +19,18 @@ namespace sphwall {
 // section.
 enum class StressIntegration { ForwardEuler, Midpoint, BackwardEulerReturn };
 
-// time.stress_integration's names: return_mapping, forward_euler, midpoint.
+// time.stress_integration's names, the default first; the scene's choices are these.
+inline constexpr std::array<std::pair<std::string_view, StressIntegration>, 3>
+    kStressIntegrationNames{{{"return_mapping", StressIntegration::BackwardEulerReturn},
+                             {"forward_euler", StressIntegration::ForwardEuler},
+                             {"midpoint", StressIntegration::Midpoint}}};
+
+// The integration of one of those names (the scene's loader has checked it is one).
 inline StressIntegration stress_integration_named(std::string_view name) {
-  if (name == "midpoint") return StressIntegration::Midpoint;
-  if (name == "forward_euler") return StressIntegration::ForwardEuler;
-  return StressIntegration::BackwardEulerReturn;
+  for (const auto& [text, integration] : kStressIntegrationNames) {
+    if (text == name) return integration;
+  }
+  return kStressIntegrationNames.front().second;
 }
 
 class Material {
