@@ -21,6 +21,12 @@
 
 namespace sphwall {
 
+// The default skin s = 0.3 h (scene key sph.verlet_skin): candidates reach 2.3 h, 1.32× the
+// pairs of the support, and a rebuild is needed only after particles moved 0.15 h (a few
+// hundred steps of quiet soil, some tens in a fast collapse). README "Performance" measures
+// other skins against the rows' refresh.
+constexpr double kDefaultVerletSkinOverH = 0.3;
+
 class VerletNeighbourSearch {
  public:
   VerletNeighbourSearch(const Box& domain, double support, double skin);

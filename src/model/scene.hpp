@@ -63,6 +63,7 @@ struct Scene {
   double dx{};
   double h_over_dx{};
   std::string kernel;
+  double verlet_skin_over_h{};  // the neighbour candidates' reach beyond 2h (sph.verlet_skin)
   double smoothing_length() const { return h_over_dx * dx; }
 
   double end_time{};

@@ -55,6 +55,7 @@ struct SceneBuilder {
     }
     s.dx = real("sph.dx");
     s.h_over_dx = real("sph.h_over_dx");
+    s.verlet_skin_over_h = real("sph.verlet_skin");
     s.kernel = text("sph.kernel");
     s.end_time = real("time.end");
     s.output_interval = real("time.output_interval");

@@ -5,7 +5,10 @@
 #include <limits>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "core/kernel.hpp"
+#include "core/verlet_search.hpp"
 #include "model/catalogue.hpp"
 #include "model/materials/material.hpp"
 #include "model/initial_stress.hpp"
@@ -27,6 +30,9 @@ std::vector<ParamSpec> scene_parameters(const std::vector<std::string>& effect_n
 
   b.real("sph.dx", "m", std::nullopt, {0.0, 10.0, true}, "initial particle spacing (lattice step)");
   b.real("sph.h_over_dx", "-", "1.3", {1.0, 2.5}, "smoothing length h as a multiple of dx");
+  b.real("sph.verlet_skin", "h", fmt::format("{:g}", kDefaultVerletSkinOverH), {0.0, 2.0},
+         "Verlet skin s over h: the neighbour candidates reach 2h + s and are found again only "
+         "once a particle may have moved s/2 (docs/method.md §2)");
   b.add("sph.kernel", T::Choice, "-", "\"cubic_spline\"", "smoothing kernel").choices =
       kernel_names();
 

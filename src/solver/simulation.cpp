@@ -33,7 +33,7 @@ std::unique_ptr<Simulation> make_simulation(Scene scene, const Catalogue& catalo
   sim->loop = std::make_unique<TimeLoop>(sim->particles, std::move(materials), std::move(effects),
                                          make_kernel(s.kernel, s.smoothing_length()),
                                          grid_box(s, sim->particles), s.cfl, scan_limits(s),
-                                         health_checks(s));
+                                         health_checks(s), s.verlet_skin_over_h);
   return sim;
 }
 

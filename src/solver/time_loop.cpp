@@ -13,11 +13,6 @@ namespace sphwall {
 
 namespace {
 
-// Verlet skin s = 0.3 h: candidates reach 2.3 h, 1.32× the pairs of the support, and a rebuild
-// is needed only after particles moved 0.15 h (a few hundred steps of quiet soil, some tens in
-// a fast collapse at CFL 0.2).
-constexpr double kNeighbourSkinOverH = 0.3;
-
 // Step 6 for one soil particle: ρ += Δt dρ/dt and σ ← the material's update from ε̇ and ω̇
 // (docs/method.md §7, Jaumann rate).
 class StressAndDensityUpdate final : public ParticleUpdate {
@@ -44,13 +39,14 @@ class StressAndDensityUpdate final : public ParticleUpdate {
 
 TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
                    std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel,
-                   const Box& grid_box, double cfl, ScanLimits scan_limits, HealthChecks health)
+                   const Box& grid_box, double cfl, ScanLimits scan_limits, HealthChecks health,
+                   double skin_over_h)
     : particles_(particles),
       materials_(std::move(materials)),
       effects_(std::move(effects)),
       kernel_(std::move(kernel)),
       search_(grid_box, kernel_->support_radius(),
-              kNeighbourSkinOverH * kernel_->smoothing_length()),
+              skin_over_h * kernel_->smoothing_length()),
       cfl_(cfl),
       scan_limits_(std::move(scan_limits)),
       health_(std::move(health)),

@@ -39,7 +39,8 @@ class TimeLoop {
   // adds to a phase's field before the one that sets it).
   TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>> materials,
            std::vector<ActiveEffect> effects, std::unique_ptr<Kernel> kernel, const Box& grid_box,
-           double cfl, ScanLimits scan_limits, HealthChecks health);
+           double cfl, ScanLimits scan_limits, HealthChecks health,
+           double skin_over_h = kDefaultVerletSkinOverH);
 
   // Neighbours and accelerations of the initial state.
   void initialise();
