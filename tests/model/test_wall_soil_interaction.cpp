@@ -38,7 +38,7 @@ struct Contact {
   const ParticleSet& p() const { return sim->particles; }
   // The wall's Forces phase alone, from zero accelerations, with time step Δt (a step cut
   // short, to land on an output time, is `dt` below the stable step kDt it was taken from).
-  void forces(double dt = kDt) {
+  void forces(double dt = kDt, const Vec2& other_acceleration = Vec2::Zero()) {
     ParticleSet& particles = sim->particles;
     std::vector<Vec2> pair_velocity(sim->loop->neighbours().boundary.total(), Vec2::Zero());
     // No pair term has run: the dummies gave the soil nothing, only the contact acts.
@@ -50,6 +50,7 @@ struct Contact {
       if (e.effect->capabilities().uses(Phase::Prepare)) e.effect->prepare(ctx);
     }
     for (std::size_t k = 0; k < particles.soil_count(); ++k) particles.acceleration[k].setZero();
+    particles.acceleration[i] = other_acceleration;  // what the other effects put on it
     wall->forces(ctx);
   }
 };
@@ -148,6 +149,32 @@ TEST(WallSoilInteraction, FrictionIsCoulombAndNeverReversesTheSliding) {
       EXPECT_LE(std::abs(shear) * kDt / m, std::abs(slide) * (1.0 + 1e-12));  // not reversed
       EXPECT_LT((f + c.wall->snapshot().thrust).norm(), 1e-12 * normal_load);
     }
+  }
+}
+
+// Stick of §13: a particle at rest on the face, pressed onto it (the penalty's normal load N),
+// that the other forces push along the face with a_t. Coulomb's law for a block on a surface:
+// it sticks while the shear that holds it, m |a_t|, is at most tan δ N, and then the contact
+// cancels a_t exactly (it stays at rest: no creep along the wall); pushed harder, it slides,
+// and the contact takes tan δ N against a_t. The rule before step 19, which stopped only the
+// velocity (m |v_t| / Δt), gave no shear at all here, and the particle crept at |a_t| Δt a step.
+TEST(WallSoilInteraction, FrictionHoldsAParticlePushedAlongTheWallAtRest) {
+  const double d = 0.1 * kDx, tan_delta = 0.5;
+  for (const double push_over_strength : {0.4, 2.5}) {  // sticks, slides
+    Contact c = place(d, Vec2::Zero(), {"walls.w.soil_friction=" + std::to_string(tan_delta)});
+    const double m = c.p().mass[c.i];
+    const double normal_load = 2.0 * m * (kD0 - d) / (kDt * kDt);
+    const double push = push_over_strength * tan_delta * normal_load / m;  // |a_t|, m/s²
+    c.forces(kDt, push * kTangent);
+    const Vec2 a = c.p().acceleration[c.i];
+    EXPECT_NEAR(m * (a - push * kTangent).dot(kNormal), normal_load, 1e-9 * normal_load);
+    const double shear = m * (a.dot(kTangent) - push);  // the contact's part along the face
+    const double expected = -std::min(m * push, tan_delta * normal_load);
+    EXPECT_NEAR(shear, expected, 1e-9 * normal_load) << push_over_strength;
+    if (push_over_strength < 1.0) {
+      EXPECT_NEAR(a.dot(kTangent), 0.0, 1e-9 * push);  // held: no creep
+    }
+    EXPECT_LT((m * (a - push * kTangent) + c.wall->snapshot().thrust).norm(), 1e-9 * normal_load);
   }
 }
 

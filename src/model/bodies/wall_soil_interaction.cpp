@@ -27,7 +27,6 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
   force_.assign(n, Vec2::Zero());
   torque_.assign(n, 0.0);
   moment_.assign(n, 0.0);
-  const double dt = ctx.dt;
   auto take = [&](std::size_t i, const Vec2& at, const Vec2& on_wall) {
     force_[i] += on_wall;
     torque_[i] += cross(at - body.position, on_wall);
@@ -57,13 +56,18 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
         penalty_force(p.mass[i], signed_distance, normal, contact_distance_, ctx.stable_dt);
     const double normal_load = (on_soil + contact).dot(normal);
     const bool resists_shear = soil_friction_ > 0.0 || shear_capacity_ > 0.0;
-    if (resists_shear && normal_load > 0.0 && dt > 0.0) {
+    if (resists_shear && normal_load > 0.0 && ctx.stable_dt > 0.0) {
+      // docs/method.md §13, part 3: the shear that would stop the sliding within the step,
+      // from the relative velocity and every other force on the particle (a^i holds them all
+      // here: the wall's Forces phase comes after them), capped by the interface's strength.
       const Vec2 relative = p.velocity[i] - body.velocity_at(edge.nearest);
-      const Vec2 tangential = relative - relative.dot(normal) * normal;
-      const double speed = tangential.norm();
-      if (speed > 0.0) {
-        const double magnitude = std::min(soil_friction_ * normal_load + shear_capacity_, p.mass[i] * speed / dt);
-        contact -= magnitude * tangential / speed;
+      const Vec2 to_stop = relative / ctx.stable_dt + p.acceleration[i];
+      const Vec2 tangential = to_stop - to_stop.dot(normal) * normal;
+      const double needed = tangential.norm();
+      if (needed > 0.0) {
+        const double strength = soil_friction_ * normal_load + shear_capacity_;
+        const double magnitude = std::min(strength, p.mass[i] * needed);
+        contact -= magnitude * tangential / needed;
       }
     }
     p.acceleration[i] += contact / p.mass[i];
