@@ -47,8 +47,8 @@ struct Run {
   std::unique_ptr<TimeLoop> loop;
 };
 
-Scene backfill_wall(const Catalogue& catalogue) {
-  return load_scene(testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml", {},
+Scene backfill_wall(const Catalogue& catalogue, const std::vector<std::string>& sets = {}) {
+  return load_scene(testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml", sets,
                     catalogue.parameters());
 }
 
@@ -119,6 +119,36 @@ TEST(TimeLoop, PipelinedStepIsBitForBitThePhaseByPhaseOne) {
   EXPECT_FALSE(has_timer(*inside->loop, "stress_update"));
   EXPECT_TRUE(has_timer(*after->loop, "continuity+strain_rate"));
   EXPECT_TRUE(has_timer(*after->loop, "stress_update"));
+}
+
+// The scene's sph.verlet_skin is the search's skin, in h (0.3 h when the scene leaves it out),
+// and by the Verlet rule (core/verlet_search.hpp: rebuild once a particle may have moved s/2)
+// a thinner skin rebuilds at least as often over the same steps; the lists within 2h, and so
+// the answer, are the same up to the order of the sums after a rebuild's sort.
+TEST(TimeLoop, TheScenesVerletSkinSetsTheSearchsReachAndHowOftenItRebuilds) {
+  const Catalogue catalogue;
+  auto with_skin = [&](const std::vector<std::string>& sets) {
+    auto sim = make_simulation(backfill_wall(catalogue, sets), catalogue);
+    sim->loop->initialise();
+    for (int s = 0; s < 60; ++s) sim->loop->step(sim->scene.end_time);
+    return sim;
+  };
+  const auto standard = with_skin({});
+  const auto thin = with_skin({"sph.verlet_skin=0"});  // a rebuild at every step that moves
+  const double h = standard->scene.smoothing_length();
+  EXPECT_DOUBLE_EQ(standard->loop->search().skin(), kDefaultVerletSkinOverH * h);
+  EXPECT_EQ(thin->loop->search().skin(), 0.0);
+  EXPECT_GT(thin->loop->search().rebuilds(), standard->loop->search().rebuilds());
+  // The same particle (by id: a rebuild's cell sort reorders the slots) in both runs.
+  const ParticleSet& a = standard->particles;
+  const ParticleSet& b = thin->particles;
+  ASSERT_EQ(a.soil_count(), b.soil_count());
+  const std::vector<std::size_t> slot_a = a.slots_by_id(), slot_b = b.slots_by_id();
+  double largest_gap = 0.0;
+  for (std::size_t id = 0; id < a.soil_count(); ++id) {
+    largest_gap = std::max(largest_gap, (a.position[slot_a[id]] - b.position[slot_b[id]]).norm());
+  }
+  EXPECT_LT(largest_gap, 1e-9 * standard->scene.dx);
 }
 
 }  // namespace
