@@ -18,6 +18,7 @@ add_executable(unit_tests
   model/test_boundary.cpp
   model/test_drucker_prager.cpp
   model/test_drucker_prager_match.cpp
+  model/test_drucker_prager_midpoint_return.cpp
   model/test_dilatancy_cutoff.cpp
   model/test_ground_motion.cpp
   model/test_strength_reduction.cpp

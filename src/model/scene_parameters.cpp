@@ -47,7 +47,8 @@ std::vector<ParamSpec> scene_parameters(const std::vector<std::string>& effect_n
                     "\"" + std::string(kStressIntegrationNames.front().first) + "\"",
                     "how the soil's stress advances over a step: return_mapping (elastic trial, "
                     "backward-Euler return), forward_euler (Bui et al. 2008's elastic-plastic "
-                    "rate, then the return) or midpoint (of that rate) (docs/method.md §7a)");
+                    "rate, then the return), midpoint (of that rate) or midpoint_return (the "
+                    "generalised midpoint return, eq. 7a.4) (docs/method.md §7a)");
     for (const auto& named : kStressIntegrationNames) s.choices.emplace_back(named.first);
   }
   b.real("time.checkpoint_interval", "s", "0.0", {0.0, 1e5},

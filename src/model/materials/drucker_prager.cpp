@@ -6,6 +6,7 @@
 
 #include "model/component.hpp"
 #include "model/materials/linear_elastic.hpp"
+#include "model/materials/stress_invariants.hpp"
 
 namespace sphwall {
 
@@ -18,17 +19,6 @@ namespace {
 // treating a state that close to the surface as yielding changes the stress at that same
 // relative level, well under the truncation error of the explicit step.
 constexpr double kOnSurfaceRelativeTolerance = 1e-8;
-
-// s = σ − ⅓ I1 I.
-StressComponents deviator_of(const StressComponents& c) {
-  const double mean = c.trace() / 3.0;
-  return {c.xx - mean, c.yy - mean, c.xy, c.zz - mean};
-}
-
-// √J2, J2 = ½ s:s with the shear counted twice (s_xy and s_yx).
-double root_j2_of(const StressComponents& s) {
-  return std::sqrt(0.5 * (s.xx * s.xx + s.yy * s.yy + 2.0 * s.xy * s.xy + s.zz * s.zz));
-}
 
 }  // namespace
 
@@ -63,14 +53,29 @@ bool DruckerPrager::reduce_strength(double factor) {
 
 double DruckerPrager::wave_speed() const { return std::sqrt(moduli_.p_wave() / density_); }
 
+double DruckerPrager::on_surface_tolerance(double i1, double root_j2) const {
+  return kOnSurfaceRelativeTolerance *
+         (constants_.k_c + std::abs(constants_.alpha_phi * i1) + root_j2);
+}
+
+double DruckerPrager::return_alpha_psi(double f, const MaterialState& state) const {
+  const double a_phi = constants_.alpha_phi;
+  const double a_psi = constants_.alpha_psi;
+  if (a_psi <= 0.0 || volumetric_strain_limit_ == kNoVolumetricStrainLimit) return a_psi;
+  const double room = volumetric_strain_limit_ - state.plastic_volumetric_strain;
+  if (room <= 0.0) return 0.0;
+  if (3.0 * a_psi * f / (shear_ + 9.0 * bulk_ * a_phi * a_psi) > room) {
+    return room * shear_ / (3.0 * f - 9.0 * room * a_phi * bulk_);
+  }
+  return a_psi;
+}
+
 double DruckerPrager::plastic_multiplier_numerator(double i1, double root_j2, double s_dot_rate,
                                                    double volumetric_rate) const {
   // At the apex (s = 0) the flow direction s/√J2 is undefined; the return mapping handles it.
   if (root_j2 <= 0.0) return 0.0;
   const double f = root_j2 + constants_.alpha_phi * i1 - constants_.k_c;
-  const double tolerance =
-      kOnSurfaceRelativeTolerance * (constants_.k_c + std::abs(constants_.alpha_phi * i1) + root_j2);
-  if (f < -tolerance) return 0.0;
+  if (f < -on_surface_tolerance(i1, root_j2)) return 0.0;
   // λ̇'s numerator 3 α_φ K tr(ε̇) + (G/√J2) s:ε̇   (docs/method.md §8)
   return 3.0 * constants_.alpha_phi * bulk_ * volumetric_rate + (shear_ / root_j2) * s_dot_rate;
 }
@@ -141,15 +146,7 @@ StressComponents DruckerPrager::backward_euler_step(const StressComponents& sigm
   const double f = root_j2 + constants_.alpha_phi * trial.trace() - constants_.k_c;
   if (f <= 0.0 || root_j2 <= 0.0) return return_to_yield_surface(trial, state);
   const double a_phi = constants_.alpha_phi;
-  double a_psi = constants_.alpha_psi;
-  if (a_psi > 0.0 && volumetric_strain_limit_ != kNoVolumetricStrainLimit) {
-    const double room = volumetric_strain_limit_ - state.plastic_volumetric_strain;
-    if (room <= 0.0) {
-      a_psi = 0.0;
-    } else if (3.0 * a_psi * f / (G + 9.0 * K * a_phi * a_psi) > room) {
-      a_psi = room * G / (3.0 * f - 9.0 * room * a_phi * K);
-    }
-  }
+  const double a_psi = return_alpha_psi(f, state);
   const double multiplier = f / (G + 9.0 * K * a_phi * a_psi);
   const double deviator_scale = 1.0 - multiplier * G / root_j2;
   if (deviator_scale < 0.0) return return_to_yield_surface(trial, state);  // past the apex
@@ -168,6 +165,9 @@ Stress DruckerPrager::update(const Stress& stress, const Mat2& strain_rate, doub
   }
   if (stress_integration() == StressIntegration::BackwardEulerReturn) {
     return to_stress(backward_euler_step(sigma, strain_rate, spin, dt, state));
+  }
+  if (stress_integration() == StressIntegration::MidpointReturn) {
+    return to_stress(midpoint_return_step(sigma, strain_rate, spin, dt, state));
   }
   // eq. 7a.2: the rate again at the half-step stress, returned to the surface on a scratch copy
   // of the state; the step and the plastic strains take the midpoint's rate.

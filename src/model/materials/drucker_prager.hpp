@@ -57,6 +57,14 @@ class DruckerPrager final : public Material {
                                double dt, const MaterialState& state, PlasticFlow& flow) const;
   StressComponents backward_euler_step(const StressComponents& sigma, const Mat2& strain_rate,
                                        double spin, double dt, MaterialState& state) const;
+  // eq. 7a.4: the generalised midpoint return (α = ½), in drucker_prager_midpoint_return.cpp.
+  StressComponents midpoint_return_step(const StressComponents& sigma, const Mat2& strain_rate,
+                                        double spin, double dt, MaterialState& state) const;
+  // f within this of 0 counts as on the surface (§8): relative to √J2, |α_φ I1| and k_c.
+  double on_surface_tolerance(double i1, double root_j2) const;
+  // The α_ψ of a return by Δλ = f/(G + 9 K α_φ α_ψ): the scene's, or with the cut-off of §8b
+  // the one whose 3 α_ψ Δλ fits the room left (eq. 8b.3 with Δt N replaced by f).
+  double return_alpha_psi(double f, const MaterialState& state) const;
   StressComponents euler_step(const StressComponents& sigma, const Mat2& strain_rate, double spin,
                               double dt, MaterialState& state) const;
   // Bui 2008 return mapping: tension cracking, then deviatoric stress scaling.

@@ -15,8 +15,10 @@ Stress LinearElastic::update(const Stress& stress, const Mat2& strain_rate, doub
                              MaterialState&) const {
   const StressComponents sigma = components(stress);
   StressComponents rate = elastic_stress_rate(sigma, strain_rate, spin, shear_, bulk_);
-  if (stress_integration() == StressIntegration::Midpoint) {
-    // eq. 7a.1: the rate again at σ + ½Δt σ̇; only the Jaumann terms depend on σ, linearly.
+  if (stress_integration() == StressIntegration::Midpoint ||
+      stress_integration() == StressIntegration::MidpointReturn) {
+    // eq. 7a.1: the rate again at σ + ½Δt σ̇; only the Jaumann terms depend on σ, linearly
+    // (with no return, the midpoint return is this midpoint rule).
     rate = add_jaumann_rotation(rate, scaled(rate, 0.5 * dt), spin);
   }
   return to_stress(advanced(sigma, rate, dt));

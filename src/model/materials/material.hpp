@@ -17,13 +17,14 @@ namespace sphwall {
 // continuum's elastic–plastic rate and then the return (Bui et al. 2008, the scheme before
 // step 19), or the explicit midpoint rule of that rate. Measured in the README's time-step
 // section.
-enum class StressIntegration { ForwardEuler, Midpoint, BackwardEulerReturn };
+enum class StressIntegration { ForwardEuler, Midpoint, BackwardEulerReturn, MidpointReturn };
 
 // time.stress_integration's names, the default first; the scene's choices are these.
-inline constexpr std::array<std::pair<std::string_view, StressIntegration>, 3>
+inline constexpr std::array<std::pair<std::string_view, StressIntegration>, 4>
     kStressIntegrationNames{{{"return_mapping", StressIntegration::BackwardEulerReturn},
                              {"forward_euler", StressIntegration::ForwardEuler},
-                             {"midpoint", StressIntegration::Midpoint}}};
+                             {"midpoint", StressIntegration::Midpoint},
+                             {"midpoint_return", StressIntegration::MidpointReturn}}};
 
 // The integration of one of those names (the scene's loader has checked it is one).
 inline StressIntegration stress_integration_named(std::string_view name) {
