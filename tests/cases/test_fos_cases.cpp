@@ -23,8 +23,9 @@ nlohmann::json trial(const std::string& scene, double factor) {
 
 // Griffiths & Lane (1999), example 1: FoS 1.4 by finite-element strength reduction. Within 5 %:
 // the slope must stand at F = 1.33 and fail at F = 1.47, so that the search's factor lies in
-// 1.4 ± 5 %. At the case's dx = 0.5 m (1,000 particles; H/dx = 20); measured at this dx: stands
-// at 1.3778 (the crest moves 8.5 mm over the last second, limit 10 mm), fails at 1.3926 (12.2 mm).
+// 1.4 ± 5 %. At the case's dx = 0.5 m (1,000 particles; H/dx = 20) and C = 0.8; measured at this
+// dx: stands at 1.3827 (the crest moves 9.9 mm over the last second, limit 10 mm), fails at
+// 1.3950 (13.2 mm); at C = 0.2 the same bracket.
 TEST(StrengthReductionCases, GriffithsAndLaneSlopeStandsAndFailsAroundOnePointFour) {
   const auto stands = trial("griffiths_lane_slope.toml", 1.33);
   EXPECT_FALSE(stands[reduction::kFailed].get<bool>()) << stands[reduction::kDecision];
@@ -41,8 +42,9 @@ TEST(StrengthReductionCases, GriffithsAndLaneSlopeStandsAndFailsAroundOnePointFo
 // gives H_c = 3.83 c/γ, F = 3.83 c/(γH) = 1.464 (Taylor 1948); finite-element limit analysis
 // brackets it at 3.7752–3.7776 c/γ, F = 1.443 (Kammoun et al. 2010). Within 5 % of Taylor's
 // factor: the cut must stand at F = 1.39 and fail at F = 1.537. Measured at the case's
-// dx = 0.2 m (H/dx = 20): stands at 1.4519 (5.0 mm over the last second, limit 10 mm), fails
-// at 1.4667 (11.9 mm). With the artificial stress on (docs/method.md §24) it failed at 1.311.
+// dx = 0.2 m (H/dx = 20) and C = 0.8: stands at 1.4815 (5.3 mm over the last second, limit
+// 10 mm), fails at 1.5 (85 mm, beyond the displacement limit); at C = 0.2 the same bracket.
+// With the artificial stress on (docs/method.md §24) it failed at 1.311.
 TEST(StrengthReductionCases, VerticalCutFactorIsWithinFivePercentOfTaylors) {
   const auto stands = trial("vertical_cut.toml", 1.39);
   EXPECT_FALSE(stands[reduction::kFailed].get<bool>()) << stands[reduction::kDecision];
