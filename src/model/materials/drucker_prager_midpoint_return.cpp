@@ -1,8 +1,10 @@
 // The generalised midpoint return of Drucker–Prager's cone, α = ½ (docs/method.md §7a,
 // eq. 7a.4; Ortiz & Popov 1985, Int. J. Numer. Meth. Eng. 21, 1561; Simo & Hughes 1998,
 // Computational Inelasticity, §3.6): the flow direction and the Jaumann terms taken at the
-// step's mean stress rather than at its end, which makes the step second order in a plastic
-// flow where the backward-Euler return (eq. 7a.3) is first order.
+// step's mean stress rather than at its end, which makes the step second order on a material
+// point whose flow direction turns, where the backward-Euler return (eq. 7a.3) is first order.
+// In an SPH flow, whose deviators turn by tens of degrees within a step near the apex, its error
+// is 10–48 times eq. 7a.3's (README, "The order in Δt"): a scene option, not the default.
 #include <algorithm>
 #include <cmath>
 
@@ -19,6 +21,11 @@ namespace {
 // an O(Δt³) from the midpoint rule's, below the rule's own local error.
 constexpr int kMidpointPasses = 2;
 
+// Newton's method on the crossing stops once ξ moves less than this (ξ is O(1)), or after this
+// many iterations (it converges quadratically: a handful is the usual).
+constexpr double kCrossingTolerance = 1e-13;
+constexpr int kCrossingIterations = 30;
+
 // Where along σⁿ → σ_tr (0 ≤ ξ ≤ 1) the elastic path meets the cone f = 0, for f(σⁿ) < 0 <
 // f(σ_tr). f is convex along the path, so Newton's method from ξ = 1 falls monotonically onto
 // the root.
@@ -30,7 +37,7 @@ double yield_crossing(const StressComponents& start, const StressComponents& tri
   const double i1_0 = start.trace();
   const double di1 = trial.trace() - i1_0;
   double xi = 1.0;
-  for (int i = 0; i < 30; ++i) {
+  for (int i = 0; i < kCrossingIterations; ++i) {
     const StressComponents s = {s0.xx + xi * ds.xx, s0.yy + xi * ds.yy, s0.xy + xi * ds.xy,
                                 s0.zz + xi * ds.zz};
     const double root_j2 = root_j2_of(s);
@@ -39,7 +46,7 @@ double yield_crossing(const StressComponents& start, const StressComponents& tri
     const double slope = j2_inner(s, ds) / root_j2 + alpha_phi * di1;
     if (slope <= 0.0) break;
     const double next = xi - f / slope;
-    if (!(std::abs(next - xi) > 1e-13)) {
+    if (!(std::abs(next - xi) > kCrossingTolerance)) {
       xi = next;
       break;
     }
