@@ -34,13 +34,7 @@ DruckerPrager soil(double dilatancy_deg) {
 
 using testing::make_rate;
 using testing::make_stress;
-
-// |f| relative to the magnitudes of the terms of f.
-double relative_yield(const Stress& s, const DruckerPrager& m) {
-  const double f = drucker_prager_yield(s, m.alpha_phi(), m.k_c());
-  const double root_j2 = f - m.alpha_phi() * s.trace() + m.k_c();
-  return std::abs(f) / (m.k_c() + std::abs(m.alpha_phi() * s.trace()) + root_j2);
-}
+using testing::relative_yield;
 
 TEST(DruckerPrager, ConstantsForThirtyDegreesAndTenKilopascal) {
   const DruckerPrager m = soil(0.0);

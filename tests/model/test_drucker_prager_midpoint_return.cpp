@@ -14,6 +14,8 @@
 namespace sphwall {
 namespace {
 
+using testing::relative_yield;
+
 constexpr double kDegree = std::numbers::pi / 180.0;
 
 // E = 7.5 MPa, ν = 0.25 (G = 3 MPa, K = 5 MPa), φ = 30°, c = 10 kPa, ψ as given.
@@ -22,12 +24,6 @@ DruckerPrager soil(double dilatancy_deg, StressIntegration integration) {
                   dilatancy_deg * kDegree);
   m.set_stress_integration(integration);
   return m;
-}
-
-double relative_yield(const Stress& s, const DruckerPrager& m) {
-  const double f = drucker_prager_yield(s, m.alpha_phi(), m.k_c());
-  const double root_j2 = f - m.alpha_phi() * s.trace() + m.k_c();
-  return std::abs(f) / (m.k_c() + std::abs(m.alpha_phi() * s.trace()) + root_j2);
 }
 
 double distance(const Stress& a, const Stress& b) {

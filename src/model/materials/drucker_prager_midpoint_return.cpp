@@ -76,10 +76,9 @@ StressComponents DruckerPrager::midpoint_return_step(const StressComponents& sig
     state = estimate_state;
     return end;
   }
-  const StressComponents s_n = deviator_of(sigma);
-  const bool starts_on_surface =
-      root_j2_of(s_n) + a_phi * sigma.trace() - k_c >=
-      -on_surface_tolerance(sigma.trace(), root_j2_of(s_n));
+  const double root_j2_n = root_j2_of(deviator_of(sigma));
+  const bool starts_on_surface = root_j2_n + a_phi * sigma.trace() - k_c >=
+                                 -on_surface_tolerance(sigma.trace(), root_j2_n);
   double multiplier = 0.0;
   double a_psi = 0.0;
   for (int pass = 0; pass < kMidpointPasses; ++pass) {
