@@ -75,6 +75,7 @@ add_executable(command_tests
   cases/test_soil_cases.cpp
   cases/test_wall_only.cpp
   cases/test_shaking.cpp
+  cases/test_local_damping.cpp
 )
 target_link_libraries(command_tests PRIVATE sphwall_everything GTest::gtest GTest::gtest_main)
 target_include_directories(command_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

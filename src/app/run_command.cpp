@@ -118,6 +118,7 @@ int finish(TimeLoop& loop, RunOutput& output, RunSummary& summary, int code,
   summary.set_health(output.health());
   summary.add_validation(loop, output.series());
   summary.add_walls(loop, output.series());
+  summary.add_stages(loop, output.series());
   summary.add_onsets(output.series());
   summary.add_strength_reduction(loop, output.series());
   output.flush_series();

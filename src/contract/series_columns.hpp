@@ -36,6 +36,10 @@ inline constexpr char kBoundaryImpulseY[] = "boundary_impulse_y";
 // The ground's acceleration of a [shaking] scene (docs/method.md §28a), m/s², +x and up.
 inline constexpr char kGroundAccelerationX[] = "ground_acceleration_x";
 inline constexpr char kGroundAccelerationY[] = "ground_acceleration_y";
+// A quasi-static stage's equilibrium measure (docs/method.md §15a, eq. 15a.2): the unbalanced-
+// force ratio, mean over the soil and the walls, and its largest value over the soil.
+inline constexpr char kUnbalancedForceRatio[] = "unbalanced_force_ratio";
+inline constexpr char kUnbalancedForceRatioMax[] = "unbalanced_force_ratio_max";
 }  // namespace column
 
 // The columns of one rigid wall, in the order the wall writes them.

@@ -103,6 +103,37 @@ inline constexpr char kActiveRatio[] = "active_ratio";
 }  // namespace validation
 
 // The wall's final state and extremes (after its gauges were zeroed).
+// The load stages and the damping of each (run/load_stages.hpp, docs/method.md §15a-b).
+inline constexpr char kStages[] = "stages";
+namespace stage {
+inline constexpr char kKind[] = "kind";
+namespace kind {
+inline constexpr char kSettling[] = "settling";
+inline constexpr char kQuasiStatic[] = "quasi_static";
+inline constexpr char kDynamic[] = "dynamic";
+}  // namespace kind
+inline constexpr char kFrom[] = "from";
+inline constexpr char kUntil[] = "until";
+inline constexpr char kDamping[] = "damping";
+namespace damping {
+inline constexpr char kKind[] = "kind";
+inline constexpr char kNone[] = "none";
+inline constexpr char kViscous[] = "viscous";          // -zeta v (velocity_damping)
+inline constexpr char kLocal[] = "local";              // Cundall's, eq. 15a.1
+inline constexpr char kRayleighMass[] = "rayleigh_mass_proportional";
+inline constexpr char kFactor[] = "factor";            // alpha of the local damping
+inline constexpr char kRate[] = "rate";                // 1/s of a viscous term
+inline constexpr char kDampingRatio[] = "damping_ratio";
+inline constexpr char kFrequency[] = "frequency";
+}  // namespace damping
+inline constexpr char kRatioTarget[] = "ratio_target";
+inline constexpr char kEndTime[] = "end_time";  // the series row that closes the stage
+inline constexpr char kEndKineticEnergy[] = "end_kinetic_energy";
+inline constexpr char kEndRatio[] = "end_unbalanced_force_ratio";
+inline constexpr char kEndRatioMax[] = "end_unbalanced_force_ratio_max";
+inline constexpr char kBelowTarget[] = "below_target";
+}  // namespace stage
+
 inline constexpr char kWall[] = "wall";
 namespace wall {
 inline constexpr char kName[] = "name";

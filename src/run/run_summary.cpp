@@ -17,6 +17,7 @@
 #include "model/bodies/rigid_wall.hpp"
 #include "model/effects/gravity.hpp"
 #include "model/effects/strength_reduction.hpp"
+#include "run/load_stages.hpp"
 #include "model/materials/drucker_prager.hpp"
 #include "model/soil_strength.hpp"
 #include "run/simulated_onsets.hpp"
@@ -369,6 +370,10 @@ void RunSummary::add_onsets(const TimeSeries& series) {
                    "H = {:.4g} m, from t = {:g} s",
                    kSlopeFailureEnergyFraction, mass, height, from)}};
   json_[summary::kSimulatedOnsets] = out;
+}
+
+void RunSummary::add_stages(const TimeLoop& loop, const TimeSeries& series) {
+  json_[summary::kStages] = load_stages(scene_, loop, series);
 }
 
 void RunSummary::add_strength_reduction(const TimeLoop& loop, const TimeSeries& series) {

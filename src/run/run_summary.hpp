@@ -36,6 +36,8 @@ class RunSummary {
   }
   void add_validation(const TimeLoop& loop, const TimeSeries& series);
   void add_walls(const TimeLoop& loop, const TimeSeries& series);
+  // The load stages and their damping (run/load_stages.hpp).
+  void add_stages(const TimeLoop& loop, const TimeSeries& series);
   // When the run showed the wall sliding and tilting and the slope failing, and at what g
   // (run/simulated_onsets.hpp).
   void add_onsets(const TimeSeries& series);

@@ -113,6 +113,24 @@ TEST(Shaking, AboveItsFrictionTheBlockSlidesAsTheStickSlipEquationSays) {
   EXPECT_LT(deviation, 0.01 * peak) << "peak " << peak;
 }
 
+// A quasi-static stage that ends when the shaking starts (docs/method.md §15a-b) leaves the
+// dynamic stage's stick-slip as the equation gives it, as closely as without it.
+TEST(Shaking, AQuasiStaticStageBeforeTheShakingLeavesTheStickSlip) {
+  const fs::path out = testing::scratch_dir("shaking_after_quasi_static");
+  const auto run = run_sphwall("run " + kScene.string() + " -o " + out.string() +
+                               " --quiet --set local_damping.until=0.1");
+  ASSERT_EQ(run.exit_code, contract::kOk) << run.output;
+  const Series s = read_series(out / contract::kSeriesCsv);
+  const std::vector<double> reference = stick_slip(s.t, 0.5 * kG);
+  double peak = 0.0, deviation = 0.0;
+  for (std::size_t k = 0; k < s.t.size(); ++k) {
+    peak = std::max(peak, std::abs(reference[k]));
+    deviation = std::max(deviation, std::abs(s.dx[k] - reference[k]));
+  }
+  ASSERT_GT(peak, 0.02);
+  EXPECT_LT(deviation, 0.01 * peak) << "peak " << peak;
+}
+
 // Peak 0.25 g: the inertia stays below μ g and the block does not slide (< 1 μm). The penalty
 // contact creeps in proportion to its springs' period (the scene's header: 7.6 μm at its 1 ms),
 // so this runs at 0.05 ms (measured 0.40 μm), to the end of the motion.

@@ -131,6 +131,17 @@ void RigidWall::kick(StepContext& ctx, double half_dt) {
     zeroed_ = true;
   }
   body_.motion = ctx.time >= spec_.release_time ? motion_of(spec_.motion) : WallMotion::Fixed;
+  if (!released_ && body_.motion == WallMotion::Free) {
+    body_.velocity = spec_.initial_velocity;
+    released_ = true;
+  }
+  if (closing_kick_ && local_damping_.active(ctx.time)) {
+    // eq. 15a.1 with the mid-step velocity V^{n+½}; the next step's opening kick takes the
+    // same damped force, as the soil's does.
+    body_.force.x() = local_damping_.damped(body_.force.x(), body_.velocity.x());
+    body_.force.y() = local_damping_.damped(body_.force.y(), body_.velocity.y());
+    body_.torque = local_damping_.damped(body_.torque, body_.angular_velocity);
+  }
   body_.kick(half_dt);
   if (!closing_kick_) return;
   // The step's closing kick: its forces are complete (whatever was added after this wall's
@@ -283,7 +294,7 @@ void RigidWall::save_state(EffectState& out) const {
                         body_.force.x(),    body_.force.y(),
                         body_.torque,       body_.motion == WallMotion::Fixed ? 1.0 : 0.0};
   out.arrays["gauge_zero"] = {initial_position_.x(), initial_position_.y(), initial_angle_,
-                              zeroed_ ? 1.0 : 0.0};
+                              zeroed_ ? 1.0 : 0.0, released_ ? 1.0 : 0.0};
   out.arrays["load"] = {load_.force.x(), load_.force.y(), load_.torque, load_.horizontal_moment};
   std::vector<double> contact = {contact_result_.force.x(), contact_result_.force.y(),
                                  contact_result_.torque,    contact_result_.normal,
@@ -313,10 +324,11 @@ void RigidWall::restore_state(const EffectState& in) {
   body_.force = {b[6], b[7]};
   body_.torque = b[8];
   body_.motion = b[9] != 0.0 ? WallMotion::Fixed : WallMotion::Free;
-  const auto& z = in.get("gauge_zero", 4);
+  const auto& z = in.get("gauge_zero", 5);
   initial_position_ = {z[0], z[1]};
   initial_angle_ = z[2];
   zeroed_ = z[3] != 0.0;
+  released_ = z[4] != 0.0;
   const auto& l = in.get("load", 4);
   load_.force = {l[0], l[1]};
   load_.torque = l[2];

@@ -18,6 +18,7 @@
 #include "model/effect.hpp"
 #include "model/effects/gravity.hpp"
 #include "model/effects/ground_motion.hpp"
+#include "model/effects/local_damping_rule.hpp"
 #include "model/scene.hpp"
 
 namespace sphwall {
@@ -59,6 +60,9 @@ class RigidWall final : public Effect,
   void forces(StepContext& ctx) override;
   // The run in the frame of a shaken ground (docs/method.md §28a): the wall takes −M a_g(t).
   void shake_with(GroundMotion motion) { shaking_ = std::move(motion); }
+  // A quasi-static stage (docs/method.md §15a): its force and torque damped by eq. 15a.1 on
+  // each degree of freedom while the rule is active, once they are complete (the closing kick).
+  void damp_locally(LocalDampingRule rule) { local_damping_ = rule; }
   // 20 steps a period of its contact springs (outline_contact.hpp): a bound only without soil,
   // whose step is otherwise 40 steps a period (docs/method.md §17).
   double max_time_step(const StepContext&) const override { return contact_period_ / 20.0; }
@@ -102,11 +106,13 @@ class RigidWall final : public Effect,
   Vec2 initial_position_;           // reference of the reported displacement (reset at zero_time)
   double initial_angle_ = 0.0;
   bool zeroed_ = false;
+  bool released_ = false;  // has taken its initial velocity
   double contact_period_;
   OutlineContact contact_;
   WallSoilInteraction soil_;
   std::optional<GravitySchedule> gravity_;
   std::optional<GroundMotion> shaking_;  // the ground's a_g(t) of [shaking], if any
+  LocalDampingRule local_damping_;       // none unless a quasi-static stage asks
   std::size_t first_, end_;
   std::vector<Vec2> dummy_body_position_, dummy_body_normal_;
   std::vector<Mat2> dummy_body_reflection_;

@@ -43,6 +43,9 @@ void declare_wall_parameters(Declarations& w) {
   w.real("contact_distance_over_dx", "-", "0.25", {0.0, 2.0},
          "soil–wall penalty threshold d0 in units of dx (paper §2.4)");
 
+  w.add("initial_velocity", T::Point, "m/s", "[0.0, 0.0]",
+        "velocity of the wall's centre of mass when it is released (e.g. a block launched "
+        "along an incline)");
   w.real("backfill_slope", "deg", "0.0", {0.0, 60.0},
          "slope β of the backfill surface behind the wall, for the design checks only");
 }
@@ -53,6 +56,7 @@ WallSpec read_wall_spec(const Section& t, std::vector<Diagnostic>& errors) {
   w.heel = t.point("heel");
   w.where = t.where("heel");
   w.motion = t.text("motion");
+  w.initial_velocity = t.point("initial_velocity");
   // The numbers, each under the key of its name.
   const std::pair<double WallSpec::*, const char*> numbers[] = {
       {&WallSpec::height, "height"},         {&WallSpec::base_width, "base_width"},

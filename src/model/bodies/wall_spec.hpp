@@ -28,6 +28,7 @@ struct WallSpec {
   double tilt{};            // deg, initial, about the heel; positive leaning forward
   double contact_period{};  // s, 0: automatic
   double backfill_slope{};  // deg, design checks only
+  Vec2 initial_velocity = Vec2::Zero();  // m/s, of the centre of mass when released
   SourceLocation where;
 };
 

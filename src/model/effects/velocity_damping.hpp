@@ -13,6 +13,8 @@ class VelocityDamping final : public Effect {
   std::string_view name() const override { return "velocity_damping"; }
   Capabilities capabilities() const override { return {.phases = {Phase::Forces}}; }
   void forces(StepContext& ctx) override;
+  double rate() const { return rate_; }
+  double until() const { return until_; }
 
  private:
   double rate_;

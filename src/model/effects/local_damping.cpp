@@ -1,0 +1,125 @@
+#include "model/effects/local_damping.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "contract/series_columns.hpp"
+#include "core/parallel.hpp"
+#include "model/component.hpp"
+
+namespace sphwall {
+
+namespace {
+
+// Fixed blocks for the ratio's sums: each block sums in particle order and the blocks are
+// added in block order, so R does not depend on the thread count.
+constexpr std::size_t kSumBlock = 4096;
+
+}  // namespace
+
+void LocalDamping::forces(StepContext& ctx) {
+  ParticleSet& p = ctx.particles;
+  const std::size_t n = p.soil_count();
+  const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
+  block_force_.assign(blocks, 0.0);
+  block_weight_.assign(blocks, 0.0);
+  block_max_.assign(blocks, 0.0);
+  const double g = gravity_ ? gravity_->at(ctx.time) : 0.0;
+  const bool damp = rule_.active(ctx.time);
+  for_each_block(n, kSumBlock, [&](std::size_t begin, std::size_t end) {
+    double force = 0.0, weight = 0.0, largest = 0.0;
+    for (std::size_t i = begin; i < end; ++i) {
+      Vec2& a = p.acceleration[i];
+      const double magnitude = a.norm();
+      force += p.mass[i] * magnitude;
+      weight += p.mass[i];
+      largest = std::max(largest, magnitude);
+      if (damp) {
+        // eq. 15a.1 per component, v at the step's middle (the leapfrog's v^{n+½})
+        a.x() = rule_.damped(a.x(), p.velocity[i].x());
+        a.y() = rule_.damped(a.y(), p.velocity[i].y());
+      }
+    }
+    const std::size_t b = begin / kSumBlock;
+    block_force_[b] = force;
+    block_weight_[b] = weight * g;
+    block_max_[b] = largest;
+  });
+  double force = 0.0, weight = 0.0, largest = 0.0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    force += block_force_[b];
+    weight += block_weight_[b];
+    largest = std::max(largest, block_max_[b]);
+  }
+  for (const RigidWall* w : walls_) {
+    if (w->body().motion == WallMotion::Fixed) continue;  // held: the base takes any imbalance
+    force += std::hypot(w->body().force.x(), w->body().force.y());
+    weight += w->body().mass * g;
+  }
+  // eq. 15a.2; without gravity there is no applied force to measure against.
+  last_.ratio = weight > 0.0 ? force / weight : std::nan("");
+  last_.ratio_max = g > 0.0 ? largest / g : std::nan("");
+}
+
+std::vector<SeriesColumn> LocalDamping::series_columns() const {
+  return {{contract::column::kUnbalancedForceRatio, "-"},
+          {contract::column::kUnbalancedForceRatioMax, "-"}};
+}
+
+void LocalDamping::append_series(std::vector<double>& row) const {
+  row.push_back(last_.ratio);
+  row.push_back(last_.ratio_max);
+}
+
+namespace {
+
+void declare(Declarations& d) {
+  d.real("factor", "-", "0.8", {0.0, 1.0, false, true},
+         "α of Cundall's local damping F_d = −α|F| sign(v) (Itasca's default 0.8)");
+  d.real("from", "s", "0.0", {0.0}, "the quasi-static stage begins at this time");
+  d.real("until", "s", "0.0", {0.0},
+         "the stage ends at this time (0: no quasi-static stage, nothing is built)");
+  d.real("ratio_target", "-", "1.0e-3", {0.0, 1.0, true},
+         "the unbalanced-force ratio R a stage's end is held to (reported, docs/method.md §15a)");
+}
+
+std::optional<std::string> implied(const Scene& scene) {
+  const Section s = scene.section("local_damping");
+  if (!(s.real("until") > s.real("from"))) return std::nullopt;
+  return "implied by [local_damping]";
+}
+
+std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reason) {
+  const Section s = ctx.scene.section("local_damping");
+  const LocalDampingRule rule{s.real("factor"), s.real("from"), s.real("until")};
+  std::optional<GravitySchedule> gravity;
+  if (const auto* g = ctx.find<Gravity>()) gravity = g->schedule();
+  // The walls are damped by the same rule, on their own degrees of freedom, in their closing
+  // kick (rigid_wall.hpp): the stage is solved for soil and wall together.
+  std::vector<const RigidWall*> walls;
+  for (const auto& a : ctx.built) {
+    if (auto* wall = dynamic_cast<RigidWall*>(a.effect.get())) {
+      wall->damp_locally(rule);
+      walls.push_back(wall);
+    }
+  }
+  return one_effect(
+      std::make_unique<LocalDamping>(rule, s.real("ratio_target"), gravity, std::move(walls)),
+      reason);
+}
+
+}  // namespace
+
+EffectComponent local_damping_component() {
+  return {.name = "local_damping",
+          .meaning = "a quasi-static stage: Cundall's local damping of soil and walls and the "
+                     "unbalanced-force ratio (docs/method.md §15a)",
+          .listable = false,
+          .placement = Placement::Last,
+          .table = "local_damping",
+          .declare = declare,
+          .implied = implied,
+          .build = build};
+}
+
+}  // namespace sphwall

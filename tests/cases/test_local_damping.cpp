@@ -1,0 +1,103 @@
+// Quasi-static stages (docs/method.md §15a): Cundall's local damping takes a share of the
+// unbalanced force, never of the speed, so
+//   - a block sliding down an incline with μ = tan θ keeps its speed (M dv/dt = 0; a viscous
+//     −ζv would slow it);
+//   - the geostatic column settles to the elastic solution, σ_xx/σ_yy = ν/(1 − ν), with the
+//     unbalanced-force ratio below its target at the stage's end;
+//   - gravity doubled in one step and held reaches the state a slow ramp reaches: the top's
+//     elastic settlement ρ g H²/(2M) at 2 g.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "contract/run_folder.hpp"
+#include "run_command.hpp"
+#include "summary_file.hpp"
+
+namespace sphwall {
+namespace {
+
+namespace fs = std::filesystem;
+namespace keys = contract::summary;
+
+const fs::path kIncline = testing::source_dir() / "tests" / "scenes" / "block_incline.toml";
+const fs::path kColumn =
+    testing::source_dir() / "cases" / "verification" / "geostatic_column.toml";
+const double kTheta = std::atan(0.3);  // the incline's slope, 0.3
+
+double speed_along_incline(const nlohmann::json& summary) {
+  return summary[keys::kWall][keys::wall::kFinalVelocityX].get<double>() / std::cos(kTheta);
+}
+
+TEST(LocalDamping, LeavesABlockSlidingAtConstantSpeedOnAnInclineAtItsFrictionAngle) {
+  const auto undamped = testing::run_to_summary(kIncline, "incline_undamped");
+  const auto damped =
+      testing::run_to_summary(kIncline, "incline_damped", "--set local_damping.until=1.0");
+  ASSERT_TRUE(testing::has_effect(damped, "local_damping"));
+  ASSERT_FALSE(testing::has_effect(undamped, "local_damping"));
+  // Launched at 0.5 m/s along the incline, 1 s of sliding: 0.5 m/s at the end and 0.5 m
+  // travelled, within 1 %, with the damping as without it.
+  EXPECT_NEAR(speed_along_incline(undamped), 0.5, 0.005);
+  EXPECT_NEAR(speed_along_incline(damped), 0.5, 0.005);
+  EXPECT_NEAR(speed_along_incline(damped), speed_along_incline(undamped), 1e-3);
+  const double travelled =
+      damped[keys::kWall][keys::wall::kFinalDisplacementX].get<double>() / std::cos(kTheta);
+  EXPECT_NEAR(travelled, 0.5, 0.005);
+}
+
+// The scene's own acceptance (tests/checks/test_geostatic_column.cpp), with the viscous
+// settling replaced by a quasi-static stage over the whole run.
+constexpr char kLocalInsteadOfViscous[] =
+    "--set 'effects=[\"gravity\",\"artificial_viscosity\"]' --set local_damping.until=1.0e9";
+
+TEST(LocalDamping, SettlesTheGeostaticColumnToTheElasticSolution) {
+  const auto s = testing::run_to_summary(kColumn, "geostatic_local_damping",
+                                         kLocalInsteadOfViscous);
+  ASSERT_FALSE(testing::has_effect(s, "velocity_damping"));
+  const auto& v = s[keys::kValidation];
+  EXPECT_LT(v[keys::validation::kSigmaYyMaxRelativeError].get<double>(), 0.03);
+  EXPECT_LT(v[keys::validation::kLateralRatioRelativeError].get<double>(), 0.05);
+  const auto& stages = s[keys::kStages];
+  ASSERT_EQ(stages.size(), 1u);
+  const auto& stage = stages[0];
+  EXPECT_EQ(stage[keys::stage::kKind], keys::stage::kind::kQuasiStatic);
+  EXPECT_EQ(stage[keys::stage::kDamping][keys::stage::damping::kKind],
+            keys::stage::damping::kLocal);
+  // Itasca's ratio.target is 1e-4 for its own measure; ours is a mean over the particles
+  // (eq. 15a.2), held to the scene's target 1e-3 and measured 1.8e-5 at the end of 0.6 s.
+  EXPECT_LT(stage[keys::stage::kEndRatio].get<double>(), 1e-4);
+  EXPECT_TRUE(stage[keys::stage::kBelowTarget].get<bool>());
+}
+
+// Elastic settlement of the top at 2 g: ∫ ρ g (H − y)/M dy = ρ g H²/(2M),
+// M = E(1 − ν)/((1 + ν)(1 − 2ν)), the column's E = 5 MPa, ν = 0.3, ρ = 2000 kg/m³, H = 1 m.
+TEST(LocalDamping, AStagedLoadReachesTheStateOfASlowRamp) {
+  const double M = 5.0e6 * 0.7 / (1.3 * 0.4);
+  const double settlement_2g = 2000.0 * 2.0 * 9.81 * 1.0 / (2.0 * M);
+  const std::string common = std::string(kLocalInsteadOfViscous) + " --set time.end=1.2";
+  // Settled at 1 g, then 2 g within 1 ms at 0.3 s and held (a staged load) ...
+  const auto staged =
+      testing::run_to_summary(kColumn, "geostatic_staged",
+                              common + " --set gravity.schedule=[[0.0,1.0],[0.3,1.0],[0.301,2.0]]");
+  // ... against 1 g to 2 g over 0.6 s, 13 of the column's first periods (≈ 0.046 s).
+  const auto ramped =
+      testing::run_to_summary(kColumn, "geostatic_ramped",
+                              common + " --set gravity.schedule=[[0.0,1.0],[0.3,1.0],[0.9,2.0]]");
+  // The ramp is held to the scene's acceptance (3 % at every interior particle); the step's
+  // shock leaves a particle-scale residue there (measured 4.1 % at the worst particle, 1.4 % in
+  // L2, against 2.5 % and 0.8 % for the ramp), so the staged load is held to it in L2.
+  EXPECT_LT(ramped[keys::kValidation][keys::validation::kSigmaYyMaxRelativeError].get<double>(),
+            0.03);
+  for (const auto* s : {&staged, &ramped}) {
+    const auto& v = (*s)[keys::kValidation];
+    EXPECT_LT(v[keys::validation::kSigmaYyL2RelativeError].get<double>(), 0.03);
+    EXPECT_LT(v[keys::validation::kLateralRatioRelativeError].get<double>(), 0.05);
+    EXPECT_NEAR(v["top_settlement_m"].get<double>(), settlement_2g, 0.05 * settlement_2g);
+  }
+  EXPECT_NEAR(staged[keys::kValidation]["top_settlement_m"].get<double>(),
+              ramped[keys::kValidation]["top_settlement_m"].get<double>(), 0.01 * settlement_2g);
+}
+
+}  // namespace
+}  // namespace sphwall
