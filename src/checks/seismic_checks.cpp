@@ -1,5 +1,7 @@
 #include "checks/seismic_checks.hpp"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,7 +41,44 @@ double sliding_factor(const RetainedGround& ground, double g, double kh, double 
   return wall_stability(ground.wall, t, g, kh, kv).sliding;
 }
 
+// k_y by bisection on F_s(k) − 1 over [0, 2]: 0 when it slides at k = 0, none past 2.
+template <class Factor>
+std::optional<double> yield_by_bisection(Factor sliding) {
+  const auto excess = [&](double k) { return sliding(k) - 1.0; };
+  if (excess(0.0) <= 0.0) return 0.0;
+  if (excess(2.0) >= 0.0) return std::nullopt;
+  double low = 0.0, high = 2.0;
+  while (high - low > 1e-6) {
+    const double mid = 0.5 * (low + high);
+    (excess(mid) > 0.0 ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
 }  // namespace
+
+CarriedThrustYield carried_thrust_yield(const RetainedGround& ground, double g,
+                                        const GroundMotion& motion, double horizontal,
+                                        double vertical) {
+  CarriedThrustYield c{horizontal, vertical, std::nullopt, {}};
+  const double ratio = motion.vertical_ratio;
+  const ActiveThrust still = thrust_on_wall(shaken(ground.wedge, 0.0, 0.0), g).thrust;
+  const double weight = ground.wall.mass * g, mu = ground.wall.base_friction;
+  // eq. 28b.1
+  const auto sliding = [&](double k) {
+    const ActiveThrust t = thrust_on_wall(shaken(ground.wedge, k, ratio * k), g).thrust;
+    const double normal = (1.0 - ratio * k) * weight + vertical + (t.vertical - still.vertical);
+    const double shear = horizontal + (t.horizontal - still.horizontal) + k * weight;
+    return shear > 0.0 ? mu * normal / shear : std::numeric_limits<double>::infinity();
+  };
+  c.yield_coefficient = yield_by_bisection(sliding);
+  if (c.yield_coefficient && *c.yield_coefficient > 0.0) {
+    std::vector<double> t, a;
+    sample(motion, t, a);
+    c.newmark = newmark_sliding(t, a, *c.yield_coefficient * g);
+  }
+  return c;
+}
 
 SeismicChecks seismic_checks(const RetainedGround& ground, double g, const GroundMotion& motion) {
   SeismicChecks c;
@@ -68,17 +107,8 @@ SeismicChecks seismic_checks(const RetainedGround& ground, double g, const Groun
   c.times = t;
   // k_y by bisection on F_s(k) − 1 over [0, 2], with k_v in the motion's proportion.
   const double ratio = motion.vertical_ratio;
-  const auto excess = [&](double k) { return sliding_factor(ground, g, k, ratio * k) - 1.0; };
-  if (excess(0.0) <= 0.0) {
-    c.yield_coefficient = 0.0;
-  } else if (excess(2.0) < 0.0) {
-    double low = 0.0, high = 2.0;
-    while (high - low > 1e-6) {
-      const double mid = 0.5 * (low + high);
-      (excess(mid) > 0.0 ? low : high) = mid;
-    }
-    c.yield_coefficient = 0.5 * (low + high);
-  }
+  c.yield_coefficient =
+      yield_by_bisection([&](double k) { return sliding_factor(ground, g, k, ratio * k); });
   if (c.yield_coefficient && *c.yield_coefficient > 0.0) {
     const double yield = *c.yield_coefficient * g;
     c.newmark = newmark_sliding(t, a, yield);

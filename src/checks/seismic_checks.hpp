@@ -37,4 +37,18 @@ struct SeismicChecks {
 
 SeismicChecks seismic_checks(const RetainedGround& ground, double g, const GroundMotion& motion);
 
+// The yield coefficient of a wall that carries the static thrust (E_h0, E_v0) when the motion
+// starts, e.g. the thrust the run's wall carries then, or the checks' at-rest one (docs/method.md
+// §28b): the shaking adds to it the trial wedge's dynamic increment ΔE(k) = E(k) − E(0), so
+//   F_s(k) = μ ((1 − k_v) G + E_v0 + ΔE_v(k)) / (E_h0 + ΔE_h(k) + k G) = 1     (eq. 28b.1)
+// with k_v in the motion's proportion; 0 when F_s(0) ≤ 1, none when F_s(2) > 1.
+struct CarriedThrustYield {
+  double horizontal = 0.0, vertical = 0.0;  // E_h0, E_v0, N/m
+  std::optional<double> yield_coefficient;  // k_y of eq. 28b.1
+  NewmarkResult newmark;                    // with a_y = k_y g over the motion
+};
+CarriedThrustYield carried_thrust_yield(const RetainedGround& ground, double g,
+                                        const GroundMotion& motion, double horizontal,
+                                        double vertical);
+
 }  // namespace sphwall

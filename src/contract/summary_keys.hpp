@@ -215,6 +215,17 @@ inline constexpr char kRunOverRichardsElms[] = "run_over_richards_elms";
 inline constexpr char kNewmarkHistory[] = "newmark_history";
 inline constexpr char kHistoryTime[] = "t_s";
 inline constexpr char kHistoryDisplacement[] = "displacement_m";
+// The yield coefficient and Newmark's displacement under the static thrust a wall carries when
+// the motion starts (docs/method.md §28b, eq. 28b.1), beside those under the active thrust
+// above: {"thrust_horizontal_N_per_m", "thrust_vertical_N_per_m", "yield_coefficient_ky",
+// "newmark_displacement_m", "run_over_newmark"} for the run's own wall (measured in its series
+// at the motion's start) and for the checks' at-rest thrust at that g.
+inline constexpr char kUnderRunThrust[] = "under_run_thrust";
+inline constexpr char kUnderAtRestThrust[] = "under_at_rest_thrust";
+inline constexpr char kCarriedHorizontal[] = "thrust_horizontal_N_per_m";
+inline constexpr char kCarriedVertical[] = "thrust_vertical_N_per_m";
+// Which of the three the run's displacement is to be compared with, and why.
+inline constexpr char kCompareWith[] = "compare_run_with";
 }  // namespace seismic
 
 // Each Drucker–Prager material's strength in the run beside the scene's (docs/method.md §8a):

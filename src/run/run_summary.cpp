@@ -273,6 +273,21 @@ void RunSummary::add_walls(const TimeLoop& loop, const TimeSeries& series) {
 
 // The seismic checks under the scene's motion beside the run's displacement from the motion's
 // start to the end (docs/method.md §28).
+namespace {
+
+// A series column's value at time `at`, linear between its rows.
+double value_at(const std::vector<double>& t, const std::vector<double>& v, double at) {
+  for (std::size_t n = 1; n < t.size(); ++n) {
+    if (t[n] >= at) {
+      const double w = t[n] > t[n - 1] ? (at - t[n - 1]) / (t[n] - t[n - 1]) : 1.0;
+      return v[n - 1] + w * (v[n] - v[n - 1]);
+    }
+  }
+  return v.empty() ? 0.0 : v.back();
+}
+
+}  // namespace
+
 void RunSummary::add_seismic(const DesignChecks& checks, const TimeSeries& series,
                              std::size_t wall) {
   const std::optional<GroundMotion> motion = ground_motion(scene_);
@@ -304,16 +319,36 @@ void RunSummary::add_seismic(const DesignChecks& checks, const TimeSeries& serie
   const auto t = series.column(contract::column::kTime);
   const auto dx = series.column(contract::wall_columns(wall).dx);
   if (!t.empty() && t.back() >= motion->start) {
-    double at_start = dx.front();
-    for (std::size_t n = 1; n < t.size(); ++n) {
-      if (t[n] >= motion->start) {
-        const double w = t[n] > t[n - 1] ? (motion->start - t[n - 1]) / (t[n] - t[n - 1]) : 1.0;
-        at_start = dx[n - 1] + w * (dx[n] - dx[n - 1]);
-        break;
-      }
-    }
+    const double at_start = value_at(t, dx, motion->start);
     const double run = dx.back() - at_start;
     j[k::kRunDisplacement] = run;
+    // The static thrust the run's wall carries at the motion's start, and the checks' at-rest
+    // one at that g (eq. 28b.1), each with its k_y and Newmark.
+    const contract::WallColumns columns = contract::wall_columns(wall);
+    const auto carried = [&](double horizontal, double vertical) {
+      const CarriedThrustYield y =
+          carried_thrust_yield(checks.ground, g, *motion, horizontal, vertical);
+      nlohmann::json o = {{k::kCarriedHorizontal, horizontal},
+                          {k::kCarriedVertical, vertical},
+                          {k::kYieldCoefficient, number(y.yield_coefficient)}};
+      // k_y = 0: it slides before any shaking, and Newmark's block has no answer.
+      const bool slides = y.yield_coefficient && *y.yield_coefficient > 0.0;
+      o[k::kNewmark] = slides ? nlohmann::json(y.newmark.displacement) : nullptr;
+      o[k::kRunOverNewmark] = slides && y.newmark.displacement > 0.0
+                                  ? nlohmann::json(run / y.newmark.displacement)
+                                  : nullptr;
+      return o;
+    };
+    const double run_h = value_at(t, series.column(columns.thrust_x), motion->start);
+    const double run_v = -value_at(t, series.column(columns.thrust_y), motion->start);
+    j[k::kUnderRunThrust] = carried(run_h, run_v);
+    const ThrustOnWall at_rest = checks_at(checks.ground, g).at_rest_thrust;
+    j[k::kUnderAtRestThrust] = carried(at_rest.thrust.horizontal, at_rest.thrust.vertical);
+    j[k::kCompareWith] =
+        "between the two Newmark displacements: under_run_thrust holds the thrust the wall "
+        "carries when the motion starts through the motion (it falls towards the active one as "
+        "the wall slides, so this bounds the sliding from above), the active one assumes it has "
+        "fallen already (a bound from below)";
     j[k::kRunOverNewmark] =
         c.newmark.displacement > 0.0 ? nlohmann::json(run / c.newmark.displacement) : nullptr;
     j[k::kRunOverRichardsElms] =

@@ -154,5 +154,47 @@ TEST(SeismicChecks, TheYieldCoefficientBalancesFrictionAgainstInertiaAndThrust) 
   EXPECT_GT(c.richards_elms, 0.0);
 }
 
+// The same wall carrying a static thrust E_h0 (δ = 0: E_v0 = 0) when the motion starts, the
+// dynamic increment the Mononobe–Okabe one (eq. 28b.1): at k_y,
+//   μ G = k_y G + E_h0 + ½ (K_AE(k_y) − K_A) γ H².
+// With E_h0 the active thrust ½ K_A γ H² it is the k_y above; with the at-rest thrust
+// ½ (1 − sin φ) γ H² (Jaky) it is smaller, and with μ G − E_h0 = 0 it is 0.
+TEST(SeismicChecks, TheYieldCoefficientUnderACarriedThrustBalancesItsIncrement) {
+  RetainedGround ground;
+  const double h = 6.0;
+  ground.wedge.heel = {0.0, 0.0};
+  ground.wedge.contact_top = {0.0, h};
+  ground.wedge.surface = {{0.0, h}, {-300.0, h}};
+  ground.wedge.soil = {1800.0, 35 * kDeg, 0.0};
+  ground.planar_backfill = true;
+  ground.wall = {.base_width = 3.0, .back_angle = 90 * kDeg, .mass = 2400.0 * 18.0,
+                 .centroid_to_toe = 1.5, .base_friction = 0.6, .centroid_height = 3.0};
+  GroundMotion motion;
+  motion.peak = 0.5 * kG;
+  motion.frequency = 2.0;
+  motion.cycles = 3.0;
+  motion.taper_cycles = 1.0;
+  const double weight = 2400.0 * 18.0 * kG, gamma_h2 = 1800.0 * kG * h * h;
+  const double ka = *mononobe_okabe_kae(35 * kDeg, 0.0, 90 * kDeg, 0.0, 0.0, 0.0).ka;
+  const auto balance = [&](double ky, double carried) {
+    const double kae = *mononobe_okabe_kae(35 * kDeg, 0.0, 90 * kDeg, 0.0, ky, 0.0).ka;
+    return (0.6 * weight - ky * weight - carried - 0.5 * (kae - ka) * gamma_h2) / weight;
+  };
+  const double active = 0.5 * ka * gamma_h2;
+  const auto under_active = carried_thrust_yield(ground, kG, motion, active, 0.0);
+  ASSERT_TRUE(under_active.yield_coefficient);
+  EXPECT_NEAR(balance(*under_active.yield_coefficient, active), 0.0, 1e-4);
+  EXPECT_NEAR(*under_active.yield_coefficient, *seismic_checks(ground, kG, motion).yield_coefficient,
+              1e-3);
+  const double at_rest = 0.5 * (1.0 - std::sin(35 * kDeg)) * gamma_h2;
+  const auto under_at_rest = carried_thrust_yield(ground, kG, motion, at_rest, 0.0);
+  ASSERT_TRUE(under_at_rest.yield_coefficient);
+  EXPECT_NEAR(balance(*under_at_rest.yield_coefficient, at_rest), 0.0, 1e-4);
+  EXPECT_LT(*under_at_rest.yield_coefficient, *under_active.yield_coefficient);
+  EXPECT_GT(under_at_rest.newmark.displacement, under_active.newmark.displacement);
+  const auto at_its_limit = carried_thrust_yield(ground, kG, motion, 0.6 * weight, 0.0);
+  EXPECT_EQ(at_its_limit.yield_coefficient.value_or(-1.0), 0.0);
+}
+
 }  // namespace
 }  // namespace sphwall
