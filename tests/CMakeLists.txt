@@ -47,6 +47,7 @@ add_executable(unit_tests
   checks/test_at_rest_thrust.cpp
   checks/test_slope_stability.cpp
   checks/test_design_checks.cpp
+  checks/test_elastic_ground.cpp
   checks/test_paper_regime.cpp
   checks/test_wall_stability.cpp
   checks/test_critical_gravity.cpp

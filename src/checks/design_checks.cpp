@@ -73,6 +73,22 @@ DesignChecks design_checks(const Scene& scene, const WallSpec& wall, int curve_p
   }
 
   d.design = checks_at(ground, d.design_gravity);
+  // The elastic ground's at-rest thrust (§22b), at elements of 1/40 of the retained height
+  // (the paper wall's E_h within 0.01 % of 1/80's).
+  d.elastic_element_size = 0.025 * std::max(ground.wedge.retained_height(), 1e-3);
+  const int divisions = divisions_for(scene, d.elastic_element_size);
+  const auto wall_under = [&](const ElasticWallThrust& e) {
+    ThrustOnWall t;
+    t.thrust.horizontal = e.horizontal;
+    t.thrust.vertical = e.vertical;
+    t.application_height = e.application_height;
+    return wall_stability(ground.wall, t, d.design_gravity);
+  };
+  d.elastic_rough = elastic_at_rest_thrust(scene, wall, d.design_gravity, divisions);
+  d.elastic_smooth =
+      elastic_at_rest_thrust(scene, wall, d.design_gravity, divisions, WallContact::Smooth);
+  if (d.elastic_rough.computed) d.elastic_rough_wall = wall_under(d.elastic_rough);
+  if (d.elastic_smooth.computed) d.elastic_smooth_wall = wall_under(d.elastic_smooth);
   for (const double g : schedule_levels(schedule)) d.levels.push_back(checks_at(ground, g));
   const double lowest = d.levels.front().gravity, highest = d.levels.back().gravity;
   const int points = highest > lowest ? std::max(2, curve_points) : 1;

@@ -117,6 +117,21 @@ nlohmann::json to_json(const DesignChecks& d) {
   out[key::kAtRestForceHeight] = d.design.at_rest_thrust.application_height;
   out[key::kAtRestSlidingFactor] = number(d.design.at_rest_wall.sliding);
   out[key::kAtRestOverturningFactor] = number(d.design.at_rest_wall.overturning);
+  {
+    namespace el = key::elastic;
+    const auto part = [&](const ElasticWallThrust& e, const WallStability& s) {
+      if (!e.computed) return nlohmann::json{{el::kWhyNot, e.why_not}};
+      return nlohmann::json{{el::kHorizontal, e.horizontal},
+                            {el::kVertical, e.vertical},
+                            {el::kHeight, e.application_height},
+                            {el::kSliding, number(s.sliding)},
+                            {el::kOverturning, number(s.overturning)}};
+    };
+    out[key::kElasticAtRest] = {{el::kRough, part(d.elastic_rough, d.elastic_rough_wall)},
+                                {el::kSmooth, part(d.elastic_smooth, d.elastic_smooth_wall)},
+                                {el::kElementSize, d.elastic_element_size},
+                                {el::kNodes, d.elastic_rough.nodes}};
+  }
   out[key::kWallWeight] = w.weight;
   out[key::kCentroidToToe] = g.wall.centroid_to_toe;
   out[key::kSlidingFactor] = number(w.sliding);

@@ -289,6 +289,23 @@ inline constexpr char kAtRestForceVertical[] = "at_rest_force_vertical_N_per_m";
 inline constexpr char kAtRestForceHeight[] = "at_rest_force_height_m";
 inline constexpr char kAtRestSlidingFactor[] = "at_rest_sliding_factor";
 inline constexpr char kAtRestOverturningFactor[] = "at_rest_overturning_factor";
+// The at-rest thrust of an elastic solution of the ground as built (checks/elastic_ground,
+// docs/method.md §22b), with the wall's factors under it, at the design g: an object
+// {"rough": {...}, "smooth": {...}, "element_size_m", "nodes"} whose parts hold
+// "horizontal_N_per_m", "vertical_N_per_m", "height_m", "sliding_factor", "overturning_factor".
+inline constexpr char kElasticAtRest[] = "elastic_at_rest";
+namespace elastic {
+inline constexpr char kRough[] = "rough";
+inline constexpr char kSmooth[] = "smooth";
+inline constexpr char kElementSize[] = "element_size_m";
+inline constexpr char kNodes[] = "nodes";
+inline constexpr char kHorizontal[] = "horizontal_N_per_m";
+inline constexpr char kVertical[] = "vertical_N_per_m";
+inline constexpr char kHeight[] = "height_m";
+inline constexpr char kSliding[] = "sliding_factor";
+inline constexpr char kOverturning[] = "overturning_factor";
+inline constexpr char kWhyNot[] = "not_computed_because";
+}  // namespace elastic
 inline constexpr char kWallWeight[] = "wall_weight_N_per_m";
 inline constexpr char kCentroidToToe[] = "centroid_to_toe_m";
 inline constexpr char kSlidingFactor[] = "sliding_factor";
