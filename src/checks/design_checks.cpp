@@ -87,6 +87,9 @@ DesignChecks design_checks(const Scene& scene, const WallSpec& wall, int curve_p
   d.elastic_rough = elastic_at_rest_thrust(scene, wall, d.design_gravity, divisions);
   d.elastic_smooth =
       elastic_at_rest_thrust(scene, wall, d.design_gravity, divisions, WallContact::Smooth);
+  d.elastic_frictional =
+      elastic_at_rest_thrust(scene, wall, d.design_gravity, divisions, WallContact::Frictional);
+  if (d.elastic_frictional.computed) d.elastic_frictional_wall = wall_under(d.elastic_frictional);
   if (d.elastic_rough.computed) d.elastic_rough_wall = wall_under(d.elastic_rough);
   if (d.elastic_smooth.computed) d.elastic_smooth_wall = wall_under(d.elastic_smooth);
   for (const double g : schedule_levels(schedule)) d.levels.push_back(checks_at(ground, g));

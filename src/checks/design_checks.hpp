@@ -44,10 +44,10 @@ struct DesignChecks {
   // g, so these factors are the same at every g and have no critical g (docs/method.md §22a).
   CriticalGravity at_rest_sliding, at_rest_overturning;
   double sliding_minimum = 0.0, overturning_minimum = 0.0;
-  // The at-rest thrust of the elastic ground as built at design_gravity (§22b), rough and
-  // smooth, and the wall under each.
-  ElasticWallThrust elastic_rough, elastic_smooth;
-  WallStability elastic_rough_wall, elastic_smooth_wall;
+  // The at-rest thrust of the elastic ground as built at design_gravity (§22b): the wall
+  // frictional at its soil friction (the run's), bonded and frictionless, and the wall under each.
+  ElasticWallThrust elastic_frictional, elastic_rough, elastic_smooth;
+  WallStability elastic_frictional_wall, elastic_rough_wall, elastic_smooth_wall;
   double elastic_element_size = 0.0;  // m
 
   bool computed() const { return ground.usable(); }

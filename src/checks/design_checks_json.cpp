@@ -127,7 +127,8 @@ nlohmann::json to_json(const DesignChecks& d) {
                             {el::kSliding, number(s.sliding)},
                             {el::kOverturning, number(s.overturning)}};
     };
-    out[key::kElasticAtRest] = {{el::kRough, part(d.elastic_rough, d.elastic_rough_wall)},
+    out[key::kElasticAtRest] = {{el::kFrictional, part(d.elastic_frictional, d.elastic_frictional_wall)},
+                                {el::kRough, part(d.elastic_rough, d.elastic_rough_wall)},
                                 {el::kSmooth, part(d.elastic_smooth, d.elastic_smooth_wall)},
                                 {el::kElementSize, d.elastic_element_size},
                                 {el::kNodes, d.elastic_rough.nodes}};

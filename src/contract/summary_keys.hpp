@@ -291,10 +291,12 @@ inline constexpr char kAtRestSlidingFactor[] = "at_rest_sliding_factor";
 inline constexpr char kAtRestOverturningFactor[] = "at_rest_overturning_factor";
 // The at-rest thrust of an elastic solution of the ground as built (checks/elastic_ground,
 // docs/method.md §22b), with the wall's factors under it, at the design g: an object
-// {"rough": {...}, "smooth": {...}, "element_size_m", "nodes"} whose parts hold
+// {"frictional": {...}, "rough": {...}, "smooth": {...}, "element_size_m", "nodes"} (the wall
+// at its soil friction, bonded, frictionless) whose parts hold
 // "horizontal_N_per_m", "vertical_N_per_m", "height_m", "sliding_factor", "overturning_factor".
 inline constexpr char kElasticAtRest[] = "elastic_at_rest";
 namespace elastic {
+inline constexpr char kFrictional[] = "frictional";
 inline constexpr char kRough[] = "rough";
 inline constexpr char kSmooth[] = "smooth";
 inline constexpr char kElementSize[] = "element_size_m";

@@ -74,5 +74,36 @@ TEST(ElasticGround, ALevelLayerBehindASmoothWallCarriesNuOverOneMinusNu) {
   EXPECT_NEAR(t3.horizontal, 3.0 * t.horizontal, 1e-9 * t3.horizontal);
 }
 
+// A frictional wall (Coulomb at the wall's tan δ) is the frictionless one at tan δ = 0 and the
+// bonded one when tan δ is past any shear the soil puts on it; between, its thrust lies
+// between theirs. On the level layer at tan δ = 0: ν/(1 − ν) exactly, as smooth.
+TEST(ElasticGround, AFrictionalWallLiesBetweenTheFrictionlessAndTheBondedOnes) {
+  const Scene level = scene_of("cases/verification/wall_earth_pressure.toml");
+  const double g = 9.81;
+  WallSpec wall = level.walls.front();
+  wall.soil_friction = 0.0;
+  const auto frictionless = elastic_at_rest_thrust(level, wall, g, 20, WallContact::Frictional);
+  ASSERT_TRUE(frictionless.computed) << frictionless.why_not;
+  EXPECT_NEAR(frictionless.horizontal, 0.5 * 0.3 / 0.7 * 1800.0 * g, 0.005 * 3784.0);
+  wall.soil_friction = 100.0;
+  const auto bonded = elastic_at_rest_thrust(level, wall, g, 20, WallContact::Frictional);
+  const auto rough = elastic_at_rest_thrust(level, wall, g, 20, WallContact::Rough);
+  EXPECT_NEAR(bonded.horizontal, rough.horizontal, 1e-4 * std::abs(rough.horizontal));
+  EXPECT_NEAR(bonded.vertical, rough.vertical, 1e-4 * std::abs(rough.vertical));
+
+  // The paper's battered wall under its slope at tan δ = 0.3 (cases/paper/ramp_3g.toml).
+  const Scene paper = scene_of("cases/paper/ramp_3g.toml");
+  const WallSpec& paper_wall = paper.walls.front();
+  const int n = divisions_for(paper, 0.4);
+  const auto p_rough = elastic_at_rest_thrust(paper, paper_wall, g, n, WallContact::Rough);
+  const auto p_smooth = elastic_at_rest_thrust(paper, paper_wall, g, n, WallContact::Smooth);
+  const auto p_frictional =
+      elastic_at_rest_thrust(paper, paper_wall, g, n, WallContact::Frictional);
+  EXPECT_GT(p_frictional.horizontal, p_rough.horizontal);
+  EXPECT_LT(p_frictional.horizontal, p_smooth.horizontal);
+  EXPECT_GT(p_frictional.contact_passes, 1);
+  EXPECT_LT(p_frictional.contact_passes, 40);
+}
+
 }  // namespace
 }  // namespace sphwall

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <nlohmann/json.hpp>
+#include <cctype>
 #include <regex>
 #include <sstream>
 #include <variant>
@@ -117,29 +118,54 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
+namespace {
+
+struct Element {
+  std::string attributes, inner;
+};
+
+// Every <name ...>inner</name> of `html` in order (an element not nested in one of its kind).
+// Found by string search: std::regex recurses once a character on a lazy [\s\S]*? and
+// overflows the stack on a table of a few hundred rows.
+std::vector<Element> elements(const std::string& html, const std::string& name) {
+  std::vector<Element> out;
+  const std::string open = "<" + name, close = "</" + name + ">";
+  std::size_t at = 0;
+  while ((at = html.find(open, at)) != std::string::npos) {
+    const std::size_t after = at + open.size();
+    if (after >= html.size() || (html[after] != '>' && !std::isspace(static_cast<unsigned char>(html[after])))) {
+      at = after;
+      continue;
+    }
+    const std::size_t tag_end = html.find('>', after);
+    if (tag_end == std::string::npos) break;
+    const std::size_t end = html.find(close, tag_end);
+    if (end == std::string::npos) break;
+    out.push_back({html.substr(after, tag_end - after), html.substr(tag_end + 1, end - tag_end - 1)});
+    at = end + close.size();
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<ReportCell> report_cells(const std::string& html) {
   std::vector<ReportCell> cells;
-  const std::regex td("<td([^>]*)>([\\s\\S]*?)</td>");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), td); it != std::sregex_iterator();
-       ++it) {
-    const std::string tag = (*it)[1].str();
-    cells.push_back({attribute(tag, "class"), attribute(tag, "data-source"),
-                     attribute(tag, "data-key"), attribute(tag, "data-scale"),
-                     decode_entities((*it)[2].str())});
+  for (const Element& td : elements(html, "td")) {
+    cells.push_back({attribute(td.attributes, "class"), attribute(td.attributes, "data-source"),
+                     attribute(td.attributes, "data-key"), attribute(td.attributes, "data-scale"),
+                     decode_entities(td.inner)});
   }
   return cells;
 }
 
 std::vector<std::string> misplaced_cells(const std::string& html) {
   std::vector<std::string> problems;
-  const std::regex table("<table([^>]*)>([\\s\\S]*?)</table>");
-  const std::regex row("<tr[^>]*>([\\s\\S]*?)</tr>");
   const std::regex cell("<(td|th)((?:\\s[^>]*)?)>");
   int t = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), table);
-       it != std::sregex_iterator(); ++it, ++t) {
-    const std::string name = "table " + std::to_string(t) + " (" + attribute((*it)[1].str(), "class") + ")";
-    const std::string body = (*it)[2].str();
+  for (const Element& table : elements(html, "table")) {
+    const std::string name = "table " + std::to_string(t++) + " (" + attribute(table.attributes, "class") + ")";
+    const std::string& body = table.inner;
     const auto head_end = body.find("</thead>");
     if (head_end == std::string::npos) {
       problems.push_back(name + ": no header row");
@@ -154,9 +180,8 @@ std::vector<std::string> misplaced_cells(const std::string& html) {
     }
     const std::string rows = body.substr(head_end);
     int r = 0;
-    for (auto w = std::sregex_iterator(rows.begin(), rows.end(), row); w != std::sregex_iterator();
-         ++w, ++r) {
-      const std::string inner = (*w)[1].str();
+    for (const Element& row : elements(rows, "tr")) {
+      const std::string& inner = row.inner;
       std::size_t k = 0;
       for (auto c = std::sregex_iterator(inner.begin(), inner.end(), cell);
            c != std::sregex_iterator(); ++c, ++k) {
@@ -177,6 +202,7 @@ std::vector<std::string> misplaced_cells(const std::string& html) {
         problems.push_back(name + ", row " + std::to_string(r) + ": " + std::to_string(k) +
                            " cells under " + std::to_string(columns.size()) + " headers");
       }
+      ++r;
     }
   }
   return problems;
