@@ -2,7 +2,7 @@
 # The column collapse (cases/validation/column_collapse.toml, 5,000 soil particles) to
 # t = END s, on a quiet machine and with a competing CPU-bound process pinned to core 0, for
 # --threads 1, 2 and auto, interleaved, REPS times each: the step loop's seconds
-# (summary.json loop_seconds) per run, one line each. README "Threads" quotes its figures.
+# (summary.json loop_seconds) per run, one line each. docs/performance.md, "Threads on a busy machine", quotes its figures.
 #   bench/busy_machine.sh BUILD/sphwall [END=0.03] [REPS=2]
 set -euo pipefail
 SPHWALL=$1

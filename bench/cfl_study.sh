@@ -1,5 +1,5 @@
 #!/bin/bash
-# The time-step study (README "Performance", "The time step"): one scene run to its end at each
+# The time-step study (docs/performance.md, "The time step"): one scene run to its end at each
 # Courant number, one run at a time on THREADS threads (default 1), with `--set time.cfl=C`.
 # One markdown row per run: C, exit code, steps, the process's wall seconds, the load average
 # at its start, and the scene's validation figures from summary.json (column collapse: thick

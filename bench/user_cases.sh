@@ -9,7 +9,7 @@
 # stress together (the forces pass and, in builds before the term joined it, the artificial
 # stress's own pass: effects[].seconds / loop_seconds), peak RSS, and a result to compare the
 # builds by (the wall's final displacement where there is a wall, else
-# health.final_max_displacement_m). README "Performance" quotes its figures. ONLY=WORD runs the
+# health.final_max_displacement_m). docs/performance.md quotes its figures. ONLY=WORD runs the
 # rows whose label contains WORD; END=S runs every case to S seconds. OLD_CASES=DIR runs the old
 # build on the scenes of its own tree (e.g. its own time.cfl), so that each build runs its cases
 # as it ships them; by default both run this tree's.

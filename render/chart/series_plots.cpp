@@ -1,5 +1,8 @@
 #include "render/chart/series_plots.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "render/chart/chart_plotter.hpp"
 #include "render/chart/plot_catalogue.hpp"
 #include "render/input_error.hpp"
@@ -46,8 +49,14 @@ std::vector<std::filesystem::path> write_series_plots(const SeriesTable& series,
     chart.reference_label = "paper";
     chart.reference = reference_markers(spec.column, info, time->values.back());
     for (const double value : series.find(spec.column)->values) {
-      chart.y.push_back(spec.factor * value);
+      double y = spec.factor * value;
+      if (spec.log_range) {
+        y = std::isfinite(y) ? std::clamp(y, spec.log_range->first, spec.log_range->second)
+                             : spec.log_range->first;
+      }
+      chart.y.push_back(y);
     }
+    chart.log_y_range = spec.log_range;
     written.push_back(folder / spec.file);
     plotter.plot(chart, written.back());
   }

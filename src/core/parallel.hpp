@@ -17,7 +17,7 @@ void for_each_particle(std::size_t count, Body&& body) {
 // a scan of the boundary rows): below kLightLoopSerialBelow particles it runs on the calling
 // thread, without the fork and barrier of a parallel loop, which cost more than the work.
 // Measured on the default paper case (2,319 particles): gravity 1.2 µs a call on one thread,
-// 275 µs a call on 2 threads of a loaded 2-core machine (README, "The user's cases"). Each
+// 275 µs a call on 2 threads of a loaded 2-core machine (docs/performance.md, "The user's cases"). Each
 // particle's result is the same either way.
 inline constexpr std::size_t kLightLoopSerialBelow = 10000;
 

@@ -1,6 +1,6 @@
 // How many threads a run uses (`--threads auto|N`). OpenMP's barriers spin for a thread that
 // the operating system has not scheduled, so a run with more threads than idle cores is several
-// times slower than one that fits (README "Threads"); `auto` therefore takes the cores that are
+// times slower than one that fits (docs/performance.md, "Threads on a busy machine"); `auto` therefore takes the cores that are
 // idle when the run starts, measured from /proc/stat over a short interval, and at least one.
 // The results do not depend on the choice: the sums are bit-identical for any thread count.
 #pragma once

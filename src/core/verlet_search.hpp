@@ -23,7 +23,7 @@ namespace sphwall {
 
 // The default skin s = 0.3 h (scene key sph.verlet_skin): candidates reach 2.3 h, 1.32× the
 // pairs of the support, and a rebuild is needed only after particles moved 0.15 h (a few
-// hundred steps of quiet soil, some tens in a fast collapse). README "Performance" measures
+// hundred steps of quiet soil, some tens in a fast collapse). docs/performance.md measures
 // other skins against the rows' refresh.
 constexpr double kDefaultVerletSkinOverH = 0.3;
 

@@ -11,7 +11,7 @@
 // thrust at the active state; with sliding prevented, the narrower the base the more the wall
 // tilts. What they do not reproduce, and is not asserted: the magnitudes (measured at dx 0.2 m:
 // 10.8 mm, 108 mm and 3.9 m against 1.43, 0.21 and 2.59 mm; tilts 0.45°, 1.39° and a wall that
-// falls, against 2.70°, 3.59° and 4.61°; README, "The paper's regime").
+// falls, against 2.70°, 3.59° and 4.61°; docs/validation.md, "The paper's regime").
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -36,14 +36,14 @@ constexpr double kRunFrictionAngle = 21.3848;  // deg
 constexpr double kRankineAngle = 45.0 + kRunFrictionAngle / 2.0;
 
 // At dx = 4 mm (1,250 particles) to keep the suite short; the figures at the case's 2 mm are in
-// the README. Bounds:
+// docs/validation.md. Bounds:
 // - at rest: kinetic energy below 0.1 % of its peak (the acceptance criterion);
 // - run-out of the ≥ 2 dx thick front against Lube et al.'s 0.6: their law was measured on sand
 //   and beads with φ ≈ 30°; a φ = 21.9° continuum runs further (docs/method.md §20), so the
 //   bound is from 0.9 × 0.6 up to 2 × 0.6 (measured: 0.80 at 4 mm, 0.97 at 2 mm);
 // - the static wedge's surface must be steeper than the friction angle (a flatter slope could
 //   not hold the material above it) and not steeper than the Rankine 45° + φ/2 by more than 5°
-//   (measured: 30° at both resolutions, well below Rankine's 56°; see the README).
+//   (measured: 30° at both resolutions, well below Rankine's 56°; see docs/validation.md).
 TEST(ColumnCollapse, ComesToRestWithRunoutAndWedgeInBounds) {
   const auto s = run_case("column_collapse.toml", "column_collapse", "--set sph.dx=0.004");
   ASSERT_EQ(s[keys::kStatus], keys::status::kCompleted);

@@ -85,7 +85,7 @@ TEST(Stability, CohesiveSlopeUnderTheThreeGRamp) {
 // reach the limit and none passes it, to round-off. The density is not bounded by the cut-off
 // alone: where the collapsing front spreads the soil separates at the tension apex (§8), and
 // the continuity equation thins it without plastic dilation (measured: ρ ≥ 0.57 ρ0, the bound
-// of dilation 0.94 ρ0; README, "Dilatancy to a critical state").
+// of dilation 0.94 ρ0; docs/validation.md, "Dilatancy to a critical state").
 TEST(Stability, DilatancyCutoffBoundsTheDilationOfACollapsingColumn) {
   const std::string sets =
       "--set sph.dx=0.004 --set materials.bars.dilatancy_angle=15.0 "
@@ -171,7 +171,7 @@ TEST(Stability, GeostaticColumnDoesNotCreepInTenSeconds) {
 }
 
 // The largest Courant number the parameter table allows (time.cfl ≤ 1, 1.87 times below the
-// leapfrog's linear limit: README, "The time step") on the column collapse at dx = 8 mm: the
+// leapfrog's linear limit: docs/performance.md, "The time step") on the column collapse at dx = 8 mm: the
 // run stays healthy, comes to rest and deposits as at C = 0.2.
 TEST(Stability, LargestAllowedCflNumber) {
   const std::string sets = "--set sph.dx=0.008";

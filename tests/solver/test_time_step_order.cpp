@@ -55,7 +55,7 @@ double observed_order(const std::string& viscosity_velocity) {
 }
 
 TEST(TimeStepOrder, ThePredictedVelocityMakesTheViscousStepSecondOrder) {
-  // Measured: 1.96 with the predicted velocity, 1.23 with the half step's (README, "The time
+  // Measured: 1.96 with the predicted velocity, 1.23 with the half step's (docs/performance.md, "The time
   // step"); the leapfrog's order is 2, a lagged force's 1.
   EXPECT_GT(observed_order("predicted"), 1.8);
   EXPECT_LT(observed_order("half_step"), 1.5);

@@ -35,7 +35,7 @@ TEST(EnsembleStatistics, TenPercentDecides) {
   EXPECT_EQ(negative.verdict, verdict::kReproducible);
 }
 
-// An onset two seeds of five show (the case's tilt at 3.0 g, README "Paper cases") is
+// An onset two seeds of five show (the case's tilt at 3.0 g, docs/validation.md, "Paper cases") is
 // chaotic though the two agree: whether it happens at all depends on round-off.
 TEST(EnsembleStatistics, AQuantityOnlySomeRunsHaveIsChaotic) {
   const EnsembleStatistics two_of_five = ensemble_statistics({3.0, 3.0}, 5);

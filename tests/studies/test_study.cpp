@@ -42,7 +42,7 @@ TEST(Study, GeostaticErrorFallsWithDxAndTheOrderIsMeasured) {
     EXPECT_LT(error, previous) << "dx = " << run["dx"];
     previous = error;
   }
-  // Measured 1.7 (README); a first-order floor guards against a silent loss of convergence.
+  // Measured 1.7 (docs/validation.md); a first-order floor guards against a silent loss of convergence.
   const auto& fit = baseline["convergence"][keys::validation::kSigmaYyL2RelativeError];
   EXPECT_EQ(fit["method"], "exact");
   ASSERT_TRUE(fit["order"].is_number());

@@ -4,7 +4,7 @@
 // step's mean stress rather than at its end, which makes the step second order on a material
 // point whose flow direction turns, where the backward-Euler return (eq. 7a.3) is first order.
 // In an SPH flow, whose deviators turn by tens of degrees within a step near the apex, its error
-// is 10–48 times eq. 7a.3's (README, "The order in Δt"): a scene option, not the default.
+// is 10–48 times eq. 7a.3's (docs/performance.md, "The order in Δt"): a scene option, not the default.
 #include <algorithm>
 #include <cmath>
 

@@ -15,7 +15,7 @@ namespace sphwall {
 // How a material advances σ over a step with the step's ε̇ and ω held (docs/method.md §7a):
 // the elastic trial and the backward-Euler return (the default), forward Euler of the
 // continuum's elastic–plastic rate and then the return (Bui et al. 2008, the scheme before
-// step 19), or the explicit midpoint rule of that rate. Measured in the README's time-step
+// step 19), or the explicit midpoint rule of that rate. Measured in the performance account's time-step
 // section.
 enum class StressIntegration { ForwardEuler, Midpoint, BackwardEulerReturn, MidpointReturn };
 
