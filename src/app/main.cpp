@@ -126,7 +126,13 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", check_overrides, "override a scene value: --set key=value");
   bool check_limit_equilibrium = false;
   check_cmd->add_flag("--limit-equilibrium", check_limit_equilibrium,
-                      "print the walls' limit-equilibrium checks (JSON) instead of the scene");
+                      "print the walls' limit-equilibrium checks, and the seismic checks of a "
+                      "shaken scene, instead of the scene");
+  std::string check_format = "json";
+  check_cmd->add_option("--format", check_format,
+                        "json (the default, for scripts) or text (tables to read), with "
+                        "--limit-equilibrium")
+      ->check(CLI::IsMember({"json", "text"}));
 
   render::RenderOptions render;
   auto* render_cmd = app.add_subcommand(
@@ -224,7 +230,10 @@ int main(int argc, char** argv) {
       const int reported = case_report_command(run.output, run.quiet);
       return code != kOk ? code : reported;
     }
-    if (*check_cmd) return check_command(check_scene, check_overrides, check_limit_equilibrium);
+    if (*check_cmd) {
+      return check_command(check_scene, check_overrides, check_limit_equilibrium,
+                           check_format == "text");
+    }
     if (*study_cmd) {
       if (ensemble->count() > 0) study.ensemble = ensemble_runs;
       return study_command(study);

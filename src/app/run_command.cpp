@@ -11,9 +11,12 @@
 #include <optional>
 #include <sstream>
 
+#include "app/check_text.hpp"
 #include "app/progress.hpp"
 #include "app/stop_signal.hpp"
 #include "checks/design_checks.hpp"
+#include "model/effects/ground_shaking.hpp"
+#include "run/seismic_summary.hpp"
 #include "checks/design_checks_json.hpp"
 #include "config/resolved_scene.hpp"
 #include "core/atomic_file.hpp"
@@ -279,7 +282,8 @@ int resume_run(const RunOptions& options) {
 }  // namespace
 
 int check_command(const std::filesystem::path& scene_file,
-                  const std::vector<std::string>& overrides, bool limit_equilibrium) {
+                  const std::vector<std::string>& overrides, bool limit_equilibrium,
+                  bool as_text) {
   const Catalogue catalogue;
   const ParameterTable params = catalogue.parameters();
   try {
@@ -288,11 +292,25 @@ int check_command(const std::filesystem::path& scene_file,
     if (limit_equilibrium) {
       // The design checks of the scene as built, before any step (docs/method.md §19, §22–23):
       // the same object summary.json carries, one per wall.
+      // With a [shaking] table, each wall's seismic checks beside them (run/seismic_summary:
+      // the numbers a run's summary.json carries in its `seismic` object).
+      const std::optional<GroundMotion> motion = ground_motion(sim->scene);
       nlohmann::json walls = nlohmann::json::array();
       for (const WallSpec& wall : sim->scene.walls) {
-        walls.push_back(to_json(design_checks(sim->scene, wall)));
+        const DesignChecks checks = design_checks(sim->scene, wall);
+        nlohmann::json object = to_json(checks);
+        if (motion && checks.computed()) {
+          object[contract::summary::kSeismic] = seismic_scene(sim->scene, checks, *motion).json;
+        }
+        walls.push_back(std::move(object));
       }
-      fmt::print("{}\n", walls.dump(2));
+      if (as_text) {
+        for (std::size_t w = 0; w < walls.size(); ++w) {
+          fmt::print("{}{}", w > 0 ? "\n" : "", checks_as_text(walls[w], w));
+        }
+      } else {
+        fmt::print("{}\n", walls.dump(2));
+      }
     } else {
       fmt::print("{}", format_resolved_scene(sim->scene.resolved, params));
     }

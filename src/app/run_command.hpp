@@ -27,8 +27,9 @@ int run_command(const RunOptions& options);
 // kBadInput with the scene's diagnostics on stderr.
 int check_run(const RunOptions& options);
 // Validates the scene; prints it resolved, or with `limit_equilibrium` the design checks of each
-// wall as JSON (a list, one object per wall, as summary.json's design_checks).
+// wall as JSON (a list, one object per wall, as summary.json's design_checks, with its
+// `seismic` object where the scene shakes), or `as_text` as tables.
 int check_command(const std::filesystem::path& scene, const std::vector<std::string>& overrides,
-                  bool limit_equilibrium);
+                  bool limit_equilibrium, bool as_text = false);
 
 }  // namespace sphwall

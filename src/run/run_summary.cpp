@@ -18,6 +18,7 @@
 #include "model/effects/gravity.hpp"
 #include "model/effects/strength_reduction.hpp"
 #include "run/load_stages.hpp"
+#include "run/seismic_summary.hpp"
 #include "model/materials/drucker_prager.hpp"
 #include "model/soil_strength.hpp"
 #include "run/simulated_onsets.hpp"
@@ -294,27 +295,8 @@ void RunSummary::add_seismic(const DesignChecks& checks, const TimeSeries& serie
   if (!motion) return;
   namespace k = summary::seismic;
   const double g = gravity_schedule(scene_).at(motion->start);
-  const SeismicChecks c = seismic_checks(checks.ground, g, *motion);
-  const auto number = [](std::optional<double> v) {
-    return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
-  };
-  nlohmann::json j = {
-      {k::kGravity, g},
-      {k::kHorizontalCoefficient, c.horizontal_coefficient},
-      {k::kVerticalCoefficient, c.vertical_coefficient},
-      {k::kPeakAcceleration, c.peak_acceleration},
-      {k::kPeakVelocity, c.peak_velocity},
-      {k::kThrustCoefficient, c.thrust_coefficient},
-      {k::kMononobeOkabe, number(c.mononobe_okabe)},
-      {k::kThrustHorizontal, c.thrust.thrust.horizontal},
-      {k::kThrustHeight, c.thrust.application_height},
-      {k::kSlidingFactor, number(c.wall.sliding)},
-      {k::kOverturningFactor, number(c.wall.overturning)},
-      {k::kYieldCoefficient, number(c.yield_coefficient)},
-      {k::kNewmark, c.newmark.displacement},
-      {k::kRichardsElms, c.richards_elms},
-      {k::kShakingStart, motion->start},
-      {k::kShakingEnd, motion->end()}};
+  SeismicScene seismic = seismic_scene(scene_, checks, *motion);
+  nlohmann::json& j = seismic.json;
   // The wall's displacement at the motion's start, interpolated in the series, to its last.
   const auto t = series.column(contract::column::kTime);
   const auto dx = series.column(contract::wall_columns(wall).dx);
@@ -322,45 +304,25 @@ void RunSummary::add_seismic(const DesignChecks& checks, const TimeSeries& serie
     const double at_start = value_at(t, dx, motion->start);
     const double run = dx.back() - at_start;
     j[k::kRunDisplacement] = run;
-    // The static thrust the run's wall carries at the motion's start, and the checks' at-rest
-    // one at that g (eq. 28b.1), each with its k_y and Newmark.
+    const SeismicChecks& c = seismic.checks;
+    j[k::kRunOverNewmark] =
+        c.newmark.displacement > 0.0 ? nlohmann::json(run / c.newmark.displacement) : nullptr;
+    j[k::kRunOverRichardsElms] =
+        c.richards_elms > 0.0 ? nlohmann::json(run / c.richards_elms) : nullptr;
+    // The static thrust the run's wall carries at the motion's start (eq. 28b.1), with its k_y
+    // and Newmark, beside the checks' at-rest one's (seismic_scene).
     const contract::WallColumns columns = contract::wall_columns(wall);
-    const auto carried = [&](double horizontal, double vertical) {
-      const CarriedThrustYield y =
-          carried_thrust_yield(checks.ground, g, *motion, horizontal, vertical);
-      nlohmann::json o = {{k::kCarriedHorizontal, horizontal},
-                          {k::kCarriedVertical, vertical},
-                          {k::kYieldCoefficient, number(y.yield_coefficient)}};
-      // k_y = 0: it slides before any shaking, and Newmark's block has no answer.
-      const bool slides = y.yield_coefficient && *y.yield_coefficient > 0.0;
-      o[k::kNewmark] = slides ? nlohmann::json(y.newmark.displacement) : nullptr;
-      o[k::kRunOverNewmark] = slides && y.newmark.displacement > 0.0
-                                  ? nlohmann::json(run / y.newmark.displacement)
-                                  : nullptr;
-      return o;
-    };
     const double run_h = value_at(t, series.column(columns.thrust_x), motion->start);
     const double run_v = -value_at(t, series.column(columns.thrust_y), motion->start);
-    j[k::kUnderRunThrust] = carried(run_h, run_v);
-    const ThrustOnWall at_rest = checks_at(checks.ground, g).at_rest_thrust;
-    j[k::kUnderAtRestThrust] = carried(at_rest.thrust.horizontal, at_rest.thrust.vertical);
+    j[k::kUnderRunThrust] = carried_thrust_json(
+        carried_thrust_yield(checks.ground, g, *motion, run_h, run_v), run);
+    j[k::kUnderAtRestThrust][k::kRunOverNewmark] = run_over(j[k::kUnderAtRestThrust], run);
     j[k::kCompareWith] =
         "between the two Newmark displacements: under_run_thrust holds the thrust the wall "
         "carries when the motion starts through the motion (it falls towards the active one as "
         "the wall slides, so this bounds the sliding from above), the active one assumes it has "
         "fallen already (a bound from below)";
-    j[k::kRunOverNewmark] =
-        c.newmark.displacement > 0.0 ? nlohmann::json(run / c.newmark.displacement) : nullptr;
-    j[k::kRunOverRichardsElms] =
-        c.richards_elms > 0.0 ? nlohmann::json(run / c.richards_elms) : nullptr;
   }
-  nlohmann::json times = nlohmann::json::array(), displacements = nlohmann::json::array();
-  const std::size_t every = std::max<std::size_t>(1, (c.times.size() + 399) / 400);
-  for (std::size_t n = 0; n < c.newmark.history.size() && n < c.times.size(); n += every) {
-    times.push_back(c.times[n]);
-    displacements.push_back(c.newmark.history[n]);
-  }
-  j[k::kNewmarkHistory] = {{k::kHistoryTime, times}, {k::kHistoryDisplacement, displacements}};
   json_[summary::kSeismic] = j;
 }
 

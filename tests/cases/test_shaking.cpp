@@ -9,6 +9,8 @@
 #include <fstream>
 #include <numbers>
 
+#include <nlohmann/json.hpp>
+
 #include "contract/run_folder.hpp"
 #include "run_command.hpp"
 #include "summary_file.hpp"
@@ -144,6 +146,37 @@ TEST(Shaking, BelowItsFrictionTheBlockDoesNotSlide) {
   double moved = 0.0;
   for (double x : s.dx) moved = std::max(moved, std::abs(x));
   EXPECT_LT(moved, 1e-6);
+}
+
+// `sphwall check --limit-equilibrium` gives the seismic checks of a shaken scene before any
+// run: K_AE, k_y and Newmark's displacement as a run's summary.json has them, to the last digit
+// (both from run/seismic_summary); `--format text` prints them as a table.
+TEST(Shaking, TheChecksWithoutARunAreTheRunsOwn) {
+  const fs::path scene =
+      testing::source_dir() / "cases" / "seismic" / "paper_wall_sine.toml";
+  const auto check = run_sphwall("check --limit-equilibrium " + scene.string() +
+                                 " --set sph.dx=0.4");
+  ASSERT_EQ(check.exit_code, contract::kOk) << check.output;
+  const auto printed = nlohmann::json::parse(check.output.substr(0, check.output.rfind(']') + 1));
+  namespace sk = contract::summary::seismic;
+  const auto& before = printed.at(0).at(contract::summary::kSeismic);
+  const fs::path out = testing::scratch_dir("shaking_checks_without_a_run");
+  const auto run = run_sphwall("run " + scene.string() + " -o " + out.string() +
+                               " --quiet --set sph.dx=0.4 --set time.end=0.05");
+  ASSERT_EQ(run.exit_code, contract::kOk) << run.output;
+  const nlohmann::json summary = testing::read_summary(out);
+  const auto& after = summary.at(contract::summary::kSeismic);
+  for (const char* key : {sk::kThrustCoefficient, sk::kYieldCoefficient, sk::kNewmark,
+                          sk::kHorizontalCoefficient, sk::kRichardsElms}) {
+    ASSERT_TRUE(before.at(key).is_number()) << key;
+    EXPECT_EQ(before.at(key).get<double>(), after.at(key).get<double>()) << key;
+  }
+  EXPECT_GT(before.at(sk::kYieldCoefficient).get<double>(), 0.0);
+  const auto text = run_sphwall("check --limit-equilibrium --format text " + scene.string() +
+                                " --set sph.dx=0.4");
+  ASSERT_EQ(text.exit_code, contract::kOk) << text.output;
+  EXPECT_NE(text.output.find("k_y under the active thrust"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("Newmark"), std::string::npos);
 }
 
 // A scene naming an accelerogram, beside it, with `text` as the file (none: no file).
