@@ -13,6 +13,7 @@ add_executable(unit_tests
   core/test_particle_arrays.cpp
   core/test_thread_choice.cpp
   config/test_scene_loader.cpp
+  config/test_key_reference.cpp
   model/test_artificial_stress.cpp
   model/test_kernel_power_table.cpp
   model/test_boundary.cpp

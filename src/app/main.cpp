@@ -10,6 +10,8 @@
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
 #include "app/sweep_command.hpp"
+#include "config/key_reference.hpp"
+#include "model/catalogue.hpp"
 #include "core/thread_choice.hpp"
 #include "render/command/compare_command.hpp"
 #include "render/command/render_command.hpp"
@@ -121,6 +123,8 @@ int main(int argc, char** argv) {
 
   std::filesystem::path check_scene;
   std::vector<std::string> check_overrides;
+  auto* keys_cmd = app.add_subcommand(
+      "keys", "print the reference of every scene table and key (Markdown; docs/scene-keys.md)");
   auto* check_cmd = app.add_subcommand("check", "validate a scene and print it resolved");
   check_cmd->add_option("scene", check_scene, "scene file (TOML)")->required();
   check_cmd->add_option("--set", check_overrides, "override a scene value: --set key=value");
@@ -229,6 +233,10 @@ int main(int argc, char** argv) {
       if (rendered != kOk) return code != kOk ? code : rendered;
       const int reported = case_report_command(run.output, run.quiet);
       return code != kOk ? code : reported;
+    }
+    if (*keys_cmd) {
+      fmt::print("{}", key_reference(Catalogue().parameters()));
+      return kOk;
     }
     if (*check_cmd) {
       return check_command(check_scene, check_overrides, check_limit_equilibrium,

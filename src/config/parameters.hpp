@@ -34,6 +34,7 @@ struct ParamSpec {
   std::vector<std::string> choices;  // for Choice and ChoiceList
   std::size_t min_items = 0;         // for PointList and Schedule
   std::vector<std::string> models;   // materials.*: models that use this key (empty = all)
+  std::string component;             // the component that declares it ("scene": the core keys)
 
   bool has_range() const {
     return min != -std::numeric_limits<double>::infinity() ||

@@ -43,13 +43,22 @@ ParameterTable Catalogue::parameters() const {
   }
   for (const auto& c : materials_) models.emplace_back(c.model);
   std::vector<ParamSpec> specs = scene_parameters(listable, models);
+  // Each key carries the name of the component that declared it (the key reference).
+  const auto declared_by = [&](std::size_t from, const std::string& name) {
+    for (std::size_t k = from; k < specs.size(); ++k) specs[k].component = name;
+  };
+  declared_by(0, "scene");
   for (const auto& c : effects_) {
+    const std::size_t from = specs.size();
     Declarations table(specs, std::string(c.table));
     if (c.declare) c.declare(table);
+    declared_by(from, std::string(c.name));
   }
   for (const auto& c : materials_) {
+    const std::size_t from = specs.size();
     Declarations material(specs, "materials.*");
     if (c.declare) c.declare(material);
+    declared_by(from, "material " + std::string(c.model));
   }
   return ParameterTable(std::move(specs));
 }

@@ -18,6 +18,7 @@
 #include "report/limit_equilibrium_section.hpp"
 #include "report/parameter_rows.hpp"
 #include "report/soil_strength_text.hpp"
+#include "report/stages_section.hpp"
 #include "report/shaking_section.hpp"
 #include "report/study_section.hpp"
 #include "report/templates.hpp"
@@ -127,6 +128,7 @@ fs::path write_case_report(const fs::path& run_folder, const std::optional<Paren
       {"shaking", shaking_section(summary, run_folder)},
       {"paper", paper_section(summary)},
       {"validation", validation_section(summary)},
+      {"stages", stages_section(summary)},
       {"wall", wall_section(summary)},
       {"study", study_section(run_folder)},
       {"effects", effect_rows(summary)},
