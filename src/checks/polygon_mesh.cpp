@@ -12,16 +12,6 @@ namespace sphwall {
 
 namespace {
 
-double signed_area(const std::vector<Vec2>& p) {
-  double a = 0.0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const Vec2& u = p[k];
-    const Vec2& v = p[(k + 1) % p.size()];
-    a += u.x() * v.y() - v.x() * u.y();
-  }
-  return 0.5 * a;
-}
-
 double cross3(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
 }
@@ -34,7 +24,7 @@ bool inside_triangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c)
 
 std::vector<std::array<Vec2, 3>> ear_clip(const std::vector<Vec2>& polygon) {
   std::vector<Vec2> p = polygon;
-  if (signed_area(p) < 0.0) std::reverse(p.begin(), p.end());
+  if (polygon_area(p) < 0.0) std::reverse(p.begin(), p.end());
   std::vector<std::array<Vec2, 3>> out;
   while (p.size() > 3) {
     bool clipped = false;

@@ -8,6 +8,7 @@
 
 #include "checks/elastic_ground.hpp"
 #include "checks/polygon_mesh.hpp"
+#include "core/geometry.hpp"
 #include "model/catalogue.hpp"
 #include "model/scene_loader.hpp"
 #include "run_command.hpp"
@@ -15,13 +16,8 @@
 namespace sphwall {
 namespace {
 
-double polygon_area(const std::vector<Vec2>& p) {
-  double a = 0.0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    a += p[k].x() * p[(k + 1) % p.size()].y() - p[(k + 1) % p.size()].x() * p[k].y();
-  }
-  return 0.5 * std::abs(a);
-}
+// The polygon's area, either orientation.
+double area_of(const std::vector<Vec2>& p) { return std::abs(polygon_area(p)); }
 
 Scene scene_of(const std::string& relative) {
   const Catalogue catalogue;
@@ -37,7 +33,7 @@ TEST(PolygonMesh, TheTrianglesCoverThePolygonExactlyAndConform) {
   for (const auto& [a, b, c] : ear_clip(kPaperBackfill)) {
     ears += 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
   }
-  EXPECT_NEAR(ears, polygon_area(kPaperBackfill), 1e-12 * polygon_area(kPaperBackfill));
+  EXPECT_NEAR(ears, area_of(kPaperBackfill), 1e-12 * area_of(kPaperBackfill));
   const TriangleMesh mesh = mesh_polygons({kPaperBackfill}, 8);
   double area = 0.0;
   for (const auto& t : mesh.triangles) {
@@ -46,7 +42,7 @@ TEST(PolygonMesh, TheTrianglesCoverThePolygonExactlyAndConform) {
     EXPECT_GT(at, 0.0);
     area += at;
   }
-  EXPECT_NEAR(area, polygon_area(kPaperBackfill), 1e-9 * area);
+  EXPECT_NEAR(area, area_of(kPaperBackfill), 1e-9 * area);
   // Conforming and simply connected: Euler's V − E + F = 1 for a disc of triangles, E from the
   // faces and the boundary's edges (3F + boundary = 2E); the boundary has 8 edges a side.
   const std::size_t boundary = 8 * kPaperBackfill.size();

@@ -116,26 +116,38 @@ TEST(NewmarkSliding, RichardsElmsByHand) {
   EXPECT_EQ(richards_elms_displacement(3.0, 0.5, 3.0), 0.0);
 }
 
+// A block wall 3 m wide and h high of 2400 kg/m³ on μ = 0.6 behind level dry sand (φ = 35°,
+// 1800 kg/m³, δ = 0, a vertical back), and a tapered sine of 0.5 g at 2 Hz, three cycles.
+RetainedGround block_wall_behind_level_sand(double h) {
+  RetainedGround ground;
+  ground.wedge.heel = {0.0, 0.0};
+  ground.wedge.contact_top = {0.0, h};
+  ground.wedge.surface = {{0.0, h}, {-300.0, h}};
+  ground.wedge.soil = {1800.0, 35 * kDeg, 0.0};
+  ground.planar_backfill = true;
+  ground.wall = {.base_width = 3.0, .back_angle = 90 * kDeg, .mass = 2400.0 * 3.0 * h,
+                 .centroid_to_toe = 1.5, .base_friction = 0.6, .centroid_height = 0.5 * h};
+  return ground;
+}
+
+GroundMotion tapered_sine() {
+  GroundMotion motion;
+  motion.peak = 0.5 * kG;
+  motion.frequency = 2.0;
+  motion.cycles = 3.0;
+  motion.taper_cycles = 1.0;
+  return motion;
+}
+
 // A smooth vertical back 6 m high over level sand (φ = 35°, δ = 0, γ = 1800 × 9.81 N/m³) and a
 // block wall 3 m × 6 m of 2400 kg/m³ on μ = 0.6: at the yield coefficient the base's friction
 // just holds the wall's inertia and the Mononobe–Okabe thrust, μ G = k_y G + ½ K_AE(k_y) γ H²
 // (eq. 28.5 with E_v = 0; K_AE from eq. 28.1). Between 0.2 and 0.4 by hand (at 0.2: 208 kN/m
 // against μ G = 254 kN/m; at 0.4: 354 kN/m).
 TEST(SeismicChecks, TheYieldCoefficientBalancesFrictionAgainstInertiaAndThrust) {
-  RetainedGround ground;
   const double h = 6.0;
-  ground.wedge.heel = {0.0, 0.0};
-  ground.wedge.contact_top = {0.0, h};
-  ground.wedge.surface = {{0.0, h}, {-300.0, h}};
-  ground.wedge.soil = {1800.0, 35 * kDeg, 0.0};
-  ground.planar_backfill = true;
-  ground.wall = {.base_width = 3.0, .back_angle = 90 * kDeg, .mass = 2400.0 * 18.0,
-                 .centroid_to_toe = 1.5, .base_friction = 0.6, .centroid_height = 3.0};
-  GroundMotion motion;  // a tapered sine of 0.5 g at 2 Hz
-  motion.peak = 0.5 * kG;
-  motion.frequency = 2.0;
-  motion.cycles = 3.0;
-  motion.taper_cycles = 1.0;
+  const RetainedGround ground = block_wall_behind_level_sand(h);
+  const GroundMotion motion = tapered_sine();
   const SeismicChecks c = seismic_checks(ground, kG, motion);
   ASSERT_TRUE(c.yield_coefficient);
   const double ky = *c.yield_coefficient;
@@ -160,20 +172,9 @@ TEST(SeismicChecks, TheYieldCoefficientBalancesFrictionAgainstInertiaAndThrust) 
 // With E_h0 the active thrust ½ K_A γ H² it is the k_y above; with the at-rest thrust
 // ½ (1 − sin φ) γ H² (Jaky) it is smaller, and with μ G − E_h0 = 0 it is 0.
 TEST(SeismicChecks, TheYieldCoefficientUnderACarriedThrustBalancesItsIncrement) {
-  RetainedGround ground;
   const double h = 6.0;
-  ground.wedge.heel = {0.0, 0.0};
-  ground.wedge.contact_top = {0.0, h};
-  ground.wedge.surface = {{0.0, h}, {-300.0, h}};
-  ground.wedge.soil = {1800.0, 35 * kDeg, 0.0};
-  ground.planar_backfill = true;
-  ground.wall = {.base_width = 3.0, .back_angle = 90 * kDeg, .mass = 2400.0 * 18.0,
-                 .centroid_to_toe = 1.5, .base_friction = 0.6, .centroid_height = 3.0};
-  GroundMotion motion;
-  motion.peak = 0.5 * kG;
-  motion.frequency = 2.0;
-  motion.cycles = 3.0;
-  motion.taper_cycles = 1.0;
+  const RetainedGround ground = block_wall_behind_level_sand(h);
+  const GroundMotion motion = tapered_sine();
   const double weight = 2400.0 * 18.0 * kG, gamma_h2 = 1800.0 * kG * h * h;
   const double ka = *mononobe_okabe_kae(35 * kDeg, 0.0, 90 * kDeg, 0.0, 0.0, 0.0).ka;
   const auto balance = [&](double ky, double carried) {
