@@ -102,7 +102,6 @@ ElasticWallThrust elastic_at_rest_thrust(const Scene& scene, const WallSpec& wal
   }
   const TriangleMesh mesh = mesh_polygons(polygons, divisions);
   out.nodes = mesh.nodes.size();
-  out.triangles = mesh.triangles.size();
   double extent = 0.0;
   for (const Vec2& x : mesh.nodes) extent = std::max(extent, x.cwiseAbs().maxCoeff());
   const double tolerance = 1e-7 * std::max(extent, 1.0);
@@ -124,10 +123,10 @@ ElasticWallThrust elastic_at_rest_thrust(const Scene& scene, const WallSpec& wal
       if (distance_to_polyline({e.a, e.b}, mesh.nodes[k]) > tolerance) continue;
       hold[k] = combined(hold[k], e.hold);
       const Vec2 d = (e.b - e.a).normalized();
-      if (e.hold == Hold::Normal) penalty_normal[k] = Vec2(-d.y(), d.x());
+      const Vec2 normal(-d.y(), d.x());
+      if (e.hold == Hold::Normal) penalty_normal[k] = normal;
       if (e.wall) {
-        const Vec2 d = (e.b - e.a).normalized();
-        wall_normal[k] = Vec2(-d.y(), d.x());
+        wall_normal[k] = normal;
       } else {
         on_boundary = true;
       }

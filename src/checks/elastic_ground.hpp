@@ -23,7 +23,7 @@ struct ElasticWallThrust {
   double application_height = 0.0;  // of the horizontal part above the heel, m
   int divisions = 0;            // n of the mesh (polygon_mesh)
   int contact_passes = 0;       // solves it took (1 but for a frictional wall)
-  std::size_t nodes = 0, triangles = 0;
+  std::size_t nodes = 0;        // of the mesh
 };
 
 // Rough: the wall holds both components of the soil on it (bonded); smooth: the normal one

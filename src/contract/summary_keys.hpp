@@ -224,7 +224,8 @@ inline constexpr char kUnderRunThrust[] = "under_run_thrust";
 inline constexpr char kUnderAtRestThrust[] = "under_at_rest_thrust";
 inline constexpr char kCarriedHorizontal[] = "thrust_horizontal_N_per_m";
 inline constexpr char kCarriedVertical[] = "thrust_vertical_N_per_m";
-// Which of the three the run's displacement is to be compared with, and why.
+// Where the run's displacement lies against the Newmark displacements under the active thrust
+// and under the run's own (between or outside them), in one sentence with the three numbers.
 inline constexpr char kCompareWith[] = "compare_run_with";
 }  // namespace seismic
 

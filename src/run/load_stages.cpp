@@ -11,6 +11,7 @@
 #include "model/effects/local_damping.hpp"
 #include "model/effects/rayleigh_damping.hpp"
 #include "model/effects/velocity_damping.hpp"
+#include "run/json_number.hpp"
 
 namespace sphwall {
 
@@ -31,8 +32,6 @@ std::size_t row_at(const std::vector<double>& times, double t) {
   const auto it = std::upper_bound(times.begin(), times.end(), t + 1e-9);
   return it == times.begin() ? 0 : static_cast<std::size_t>(it - times.begin()) - 1;
 }
-
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
 nlohmann::json quasi_static_stages(const Scene& scene, const LocalDamping& damping,
                                    const TimeSeries& series, double run_end) {
@@ -61,8 +60,8 @@ nlohmann::json quasi_static_stages(const Scene& scene, const LocalDamping& dampi
       const std::size_t k = row_at(time, end);
       s[st::kEndTime] = time[k];
       s[st::kEndKineticEnergy] = energy[k];
-      s[st::kEndRatio] = number_or_null(ratio[k]);
-      s[st::kEndRatioMax] = number_or_null(ratio_max[k]);
+      s[st::kEndRatio] = finite_or_null(ratio[k]);
+      s[st::kEndRatioMax] = finite_or_null(ratio_max[k]);
       s[st::kBelowTarget] = ratio[k] < damping.ratio_target();
     }
     out.push_back(s);

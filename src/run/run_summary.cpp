@@ -318,10 +318,7 @@ void RunSummary::add_seismic(const DesignChecks& checks, const TimeSeries& serie
         carried_thrust_yield(checks.ground, g, *motion, run_h, run_v), run);
     j[k::kUnderAtRestThrust][k::kRunOverNewmark] = run_over(j[k::kUnderAtRestThrust], run);
     j[k::kCompareWith] =
-        "between the two Newmark displacements: under_run_thrust holds the thrust the wall "
-        "carries when the motion starts through the motion (it falls towards the active one as "
-        "the wall slides, so this bounds the sliding from above), the active one assumes it has "
-        "fallen already (a bound from below)";
+        compare_with_newmark(run, c.newmark.displacement, j[k::kUnderRunThrust]);
   }
   json_[summary::kSeismic] = j;
 }

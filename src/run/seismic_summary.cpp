@@ -3,25 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "contract/summary_keys.hpp"
 #include "model/effects/gravity.hpp"
+#include "run/json_number.hpp"
 
 namespace sphwall {
 
 namespace k = contract::summary::seismic;
 
-namespace {
-
-nlohmann::json number(std::optional<double> v) {
-  return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-}  // namespace
 
 nlohmann::json carried_thrust_json(const CarriedThrustYield& y, std::optional<double> run) {
   nlohmann::json o = {{k::kCarriedHorizontal, y.horizontal},
                       {k::kCarriedVertical, y.vertical},
-                      {k::kYieldCoefficient, number(y.yield_coefficient)}};
+                      {k::kYieldCoefficient, finite_or_null(y.yield_coefficient)}};
   // k_y = 0: it slides before any shaking, and Newmark's block has no answer.
   const bool slides = y.yield_coefficient && *y.yield_coefficient > 0.0;
   o[k::kNewmark] = slides ? nlohmann::json(y.newmark.displacement) : nullptr;
@@ -36,6 +32,23 @@ nlohmann::json run_over(const nlohmann::json& carried, double run) {
              : nlohmann::json(nullptr);
 }
 
+std::string compare_with_newmark(double run, double active_newmark,
+                                 const nlohmann::json& under_run_thrust) {
+  const auto& carried = under_run_thrust[k::kNewmark];
+  if (!carried.is_number() || !(active_newmark > 0.0)) {
+    return fmt::format("the run slid {:.3g} mm; no bracket: Newmark's block has no answer under "
+                       "one of the two thrusts (k_y = 0 or none)",
+                       1e3 * run);
+  }
+  const double low = std::min(active_newmark, carried.get<double>());
+  const double high = std::max(active_newmark, carried.get<double>());
+  return fmt::format(
+      "the run slid {:.3g} mm, {} Newmark's {:.3g} mm under the active thrust and {:.3g} mm under "
+      "the thrust its wall carried when the motion started",
+      1e3 * run, run >= low && run <= high ? "between" : "outside", 1e3 * active_newmark,
+      1e3 * carried.get<double>());
+}
+
 SeismicScene seismic_scene(const Scene& scene, const DesignChecks& checks,
                            const GroundMotion& motion) {
   const double g = gravity_schedule(scene).at(motion.start);
@@ -47,12 +60,12 @@ SeismicScene seismic_scene(const Scene& scene, const DesignChecks& checks,
                       {k::kPeakAcceleration, c.peak_acceleration},
                       {k::kPeakVelocity, c.peak_velocity},
                       {k::kThrustCoefficient, c.thrust_coefficient},
-                      {k::kMononobeOkabe, number(c.mononobe_okabe)},
+                      {k::kMononobeOkabe, finite_or_null(c.mononobe_okabe)},
                       {k::kThrustHorizontal, c.thrust.thrust.horizontal},
                       {k::kThrustHeight, c.thrust.application_height},
-                      {k::kSlidingFactor, number(c.wall.sliding)},
-                      {k::kOverturningFactor, number(c.wall.overturning)},
-                      {k::kYieldCoefficient, number(c.yield_coefficient)},
+                      {k::kSlidingFactor, finite_or_null(c.wall.sliding)},
+                      {k::kOverturningFactor, finite_or_null(c.wall.overturning)},
+                      {k::kYieldCoefficient, finite_or_null(c.yield_coefficient)},
                       {k::kNewmark, c.newmark.displacement},
                       {k::kRichardsElms, c.richards_elms},
                       {k::kShakingStart, motion.start},
