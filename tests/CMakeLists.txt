@@ -9,6 +9,7 @@ set(SPHWALL_TEST_DEFINITIONS
 # every test includes the shared helpers (run_command.hpp, ...) from this folder.
 add_executable(unit_tests
   core/test_kernel.cpp
+  core/test_lattice_stability.cpp
   core/test_neighbour_search.cpp
   core/test_particle_arrays.cpp
   core/test_thread_choice.cpp
