@@ -31,6 +31,7 @@ add_executable(unit_tests
   model/test_lattice_perturbation.cpp
   model/test_penetration_check.cpp
   model/test_rigid_wall.cpp
+  model/test_prescribed_motion.cpp
   model/test_rigid_wall_effect.cpp
   model/test_wall_soil_interaction.cpp
   solver/test_step_size.cpp

@@ -8,6 +8,8 @@
 #include "config/overrides.hpp"
 #include "config/validate.hpp"
 #include "core/geometry.hpp"
+#include "model/bodies/prescribed_motion.hpp"
+#include "model/bodies/wall_geometry.hpp"
 #include "model/materials/dilatancy_cutoff.hpp"
 #include "model/memory_estimate.hpp"
 #include "model/scene_parameters.hpp"
@@ -257,11 +259,29 @@ struct SceneBuilder {
                                             "or enlarge [domain]",
                                             w.name));
       }
+      if (w.motion == "prescribed") check_prescribed_motion(s, w, k);
       s.walls.push_back(std::move(w));
     }
     if (s.walls.size() > 1) {
       fail(*root.get("walls"), "only one wall per scene is supported; remove the others");
     }
+  }
+
+  // A prescribed motion (docs/method.md §11a) must keep the wall inside the domain to the end.
+  void check_prescribed_motion(const Scene& s, const WallSpec& w, const std::string& k) {
+    const std::vector<Vec2> outline = initial_outline(w);
+    const Vec2 pivot = w.pivot == "heel"  ? outline[0]
+                       : w.pivot == "toe" ? outline[1]
+                                          : polygon_mass(outline).centroid;
+    const PrescribedMotion motion{w.velocity_x, w.velocity_y, w.rotation_rate, Vec2::Zero()};
+    const auto exit = first_exit(outline, pivot, motion, s.domain.min, s.domain.max,
+                                 w.release_time, s.end_time);
+    if (!exit) return;
+    fail(node(k + ".motion"),
+         fmt::format("the prescribed motion takes wall '{}' out of the domain at t = {:.4g} s (a "
+                     "corner reaches ({:.4g}, {:.4g}) m); shorten velocity_x, velocity_y or "
+                     "rotation_rate, end the run sooner, or enlarge [domain]",
+                     w.name, exit->time, exit->point.x(), exit->point.y()));
   }
 
   void build_validation(Scene& s) {

@@ -128,5 +128,26 @@ TEST(WallEarthPressure, AtRestThenActiveThrust) {
   EXPECT_GT(s[keys::kWall][keys::wall::kFinalDisplacementX].get<double>(), 0.01);  // it slid away
 }
 
+// The same kind of wall moved by the user (cases/verification/wall_pulled_active.toml, docs/method.md
+// §11a), at dx 0.2 m here: held, the thrust within 5 % of ½ K0 γ H² (K0 = 1 − sin 35°, Jaky);
+// pulled away at 5 mm/s, within 10 % of Rankine's ½ Ka γ H² at the run's φ' = 32.99°
+// (measured: 1.005 and 1.089 at dx 0.1 m), the wall moving at exactly the speed asked and its
+// load, the soil's reaction, falling as it goes.
+TEST(WallPulledAway, ThrustFallsFromAtRestToRankinesActive) {
+  const auto file = testing::source_dir() / "cases" / "verification" / "wall_pulled_active.toml";
+  const auto out = testing::scratch_dir("wall_pulled_active");
+  const auto result =
+      run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet --set sph.dx=0.2");
+  ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
+  const auto s = read_summary(out);
+  const auto& v = s[keys::kValidation];
+  EXPECT_NEAR(v["at_rest_ratio"].get<double>(), 1.0, 0.05);
+  EXPECT_GT(v["active_samples"].get<int>(), 5);
+  EXPECT_NEAR(v["active_ratio"].get<double>(), 1.0, 0.10);
+  // 5 mm/s from 1 s (the gauges' zero) to 4 s, less the part of the step that straddles the
+  // release (a step is under 1 ms here: 5 µm at most).
+  EXPECT_NEAR(s[keys::kWall][keys::wall::kFinalDisplacementX].get<double>(), 0.015, 5e-6);
+}
+
 }  // namespace
 }  // namespace sphwall

@@ -24,6 +24,7 @@ void RigidBody::kick(double half_dt) {
     angular_velocity = 0.0;
     return;
   }
+  if (motion == WallMotion::Prescribed) return;  // its V and Ω are set from the history
   velocity += half_dt * force / mass;
   angular_velocity += half_dt * torque / inertia;
 }

@@ -1,13 +1,13 @@
 // 2D rigid-body state and its kick–drift integration (paper eq. 30):
 //   M dV/dt = F,   I dΩ/dt = T   (T about the centre of mass),
-// or held fixed.
+// or held fixed, or moved at a velocity the user prescribes (prescribed_motion.hpp).
 #pragma once
 
 #include "core/types.hpp"
 
 namespace sphwall {
 
-enum class WallMotion { Free, Fixed };
+enum class WallMotion { Free, Fixed, Prescribed };
 
 struct RigidBody {
   double mass = 0.0;     // per unit thickness, kg/m
@@ -24,7 +24,7 @@ struct RigidBody {
   Vec2 to_world(const Vec2& body_point) const;  // body frame: origin at the centre of mass
   Vec2 velocity_at(const Vec2& world_point) const;
 
-  void kick(double half_dt);  // V += ½Δt F/M, Ω += ½Δt T/I (nothing when fixed)
+  void kick(double half_dt);  // V += ½Δt F/M, Ω += ½Δt T/I (only when free)
   void drift(double dt);      // X += Δt V, θ += Δt Ω
 };
 

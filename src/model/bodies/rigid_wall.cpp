@@ -22,7 +22,17 @@ namespace {
 // "no_sliding" keeps the body free (it may still rotate about its toe and lift its heel);
 // its base sticks instead: the Coulomb cap of the contact is removed.
 WallMotion motion_of(const std::string& name) {
-  return name == "fixed" ? WallMotion::Fixed : WallMotion::Free;
+  if (name == "fixed") return WallMotion::Fixed;
+  return name == "prescribed" ? WallMotion::Prescribed : WallMotion::Free;
+}
+
+// The wall's prescribed motion (docs/method.md §11a), its pivot a vertex of the body polygon
+// (heel, toe: kVertexNames' order) or its centre of mass.
+PrescribedMotion prescribed_motion_of(const WallSpec& spec, const std::vector<Vec2>& polygon) {
+  PrescribedMotion m{spec.velocity_x, spec.velocity_y, spec.rotation_rate, Vec2::Zero()};
+  if (spec.pivot == "heel") m.pivot_in_body = polygon[0];
+  if (spec.pivot == "toe") m.pivot_in_body = polygon[1];
+  return m;
 }
 
 double base_friction_of(const WallSpec& spec) {
@@ -88,6 +98,7 @@ RigidWall::RigidWall(const WallSpec& spec, const ParticleSet& particles, std::si
       soil_(first_dummy, end_dummy, spec.soil_friction, spec.soil_adhesion * dx,
             spec.contact_distance_over_dx * dx),
       gravity_(std::move(gravity)),
+      prescribed_(prescribed_motion_of(spec, body_polygon_)),
       first_(first_dummy),
       end_(end_dummy) {
   // Start resting on the base: sunk by the static penetration M g(0) / k so the contact
@@ -135,7 +146,10 @@ void RigidWall::kick(StepContext& ctx, double half_dt) {
     body_.velocity = spec_.initial_velocity;
     released_ = true;
   }
-  if (closing_kick_ && local_damping_.active(ctx.time)) {
+  if (body_.motion == WallMotion::Prescribed) {
+    // eq. 11a.1 at the middle of the step for the drift, at its end for the closing kick.
+    prescribed_.move(closing_kick_ ? ctx.time : ctx.time + half_dt, body_);
+  } else if (closing_kick_ && local_damping_.active(ctx.time)) {
     // eq. 15a.1 with the mid-step velocity V^{n+½}; the next step's opening kick takes the
     // same damped force, as the soil's does.
     body_.force.x() = local_damping_.damped(body_.force.x(), body_.velocity.x());
@@ -147,7 +161,8 @@ void RigidWall::kick(StepContext& ctx, double half_dt) {
   // The step's closing kick: its forces are complete (whatever was added after this wall's
   // Forces phase included), so the energy account takes the step.
   closing_kick_ = false;
-  if (body_.motion == WallMotion::Fixed) return;
+  // A held or a moved wall takes work from what holds or moves it: no energy account.
+  if (body_.motion != WallMotion::Free) return;
   const Vec2 load = body_.force - contact_result_.force;
   const double load_torque = body_.torque - contact_result_.torque;
   if (!energy_.started()) {

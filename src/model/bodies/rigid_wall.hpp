@@ -12,6 +12,7 @@
 #include "contract/run_folder.hpp"
 #include "model/bodies/energy_balance.hpp"
 #include "model/bodies/outline_contact.hpp"
+#include "model/bodies/prescribed_motion.hpp"
 #include "model/bodies/rigid_body.hpp"
 #include "model/bodies/wall_geometry.hpp"
 #include "model/bodies/wall_soil_interaction.hpp"
@@ -113,6 +114,7 @@ class RigidWall final : public Effect,
   std::optional<GravitySchedule> gravity_;
   std::optional<GroundMotion> shaking_;  // the ground's a_g(t) of [shaking], if any
   LocalDampingRule local_damping_;       // none unless a quasi-static stage asks
+  PrescribedMotion prescribed_;          // used when spec_.motion is "prescribed"
   std::size_t first_, end_;
   std::vector<Vec2> dummy_body_position_, dummy_body_normal_;
   std::vector<Mat2> dummy_body_reflection_;

@@ -28,8 +28,25 @@ void declare_wall_parameters(Declarations& w) {
          "adhesion c_w between soil and wall back: the shear the wall takes from a pressing "
          "particle is at most tan δ × its normal load + c_w dx (docs/method.md §13)");
   w.add("motion", T::Choice, "-", "\"free\"",
-        "free (slides and rotates), fixed, or no_sliding (the base sticks; it may still tip)")
-      .choices = {"free", "fixed", "no_sliding"};
+        "free (slides and rotates), fixed, no_sliding (the base sticks; it may still tip), or "
+        "prescribed (moved by velocity_x, velocity_y and rotation_rate; docs/method.md §11a)")
+      .choices = {"free", "fixed", "no_sliding", "prescribed"};
+  auto history = [&](const char* key, const char* unit, const char* meaning) {
+    auto& s = w.add(key, T::Schedule, unit, "[[0.0, 0.0]]", meaning);
+    s.min = -100.0;
+    s.max = 100.0;
+  };
+  history("velocity_x", "s, m/s",
+          "a prescribed wall's pivot velocity, x, as [time, value] pairs (piecewise linear, held "
+          "past the last)");
+  history("velocity_y", "s, m/s", "a prescribed wall's pivot velocity, y, as [time, value] pairs");
+  history("rotation_rate", "s, deg/s",
+          "a prescribed wall's rotation rate about its pivot, positive leaning forward (as tilt), "
+          "as [time, value] pairs");
+  w.add("pivot", T::Choice, "-", "\"heel\"",
+        "the point of a prescribed wall whose velocity is given and that it rotates about: "
+        "heel, toe or centre_of_mass")
+      .choices = {"heel", "toe", "centre_of_mass"};
   w.real("release_time", "s", "0.0", {0.0, 1e9},
          "the wall is held fixed until this time, then moves as `motion` says");
   w.real("zero_time", "s", "0.0", {0.0, 1e9},
@@ -57,6 +74,10 @@ WallSpec read_wall_spec(const Section& t, std::vector<Diagnostic>& errors) {
   w.where = t.where("heel");
   w.motion = t.text("motion");
   w.initial_velocity = t.point("initial_velocity");
+  w.velocity_x = t.pairs("velocity_x");
+  w.velocity_y = t.pairs("velocity_y");
+  w.rotation_rate = t.pairs("rotation_rate");
+  w.pivot = t.text("pivot");
   // The numbers, each under the key of its name.
   const std::pair<double WallSpec::*, const char*> numbers[] = {
       {&WallSpec::height, "height"},         {&WallSpec::base_width, "base_width"},

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/parameters.hpp"
@@ -29,6 +30,9 @@ struct WallSpec {
   double contact_period{};  // s, 0: automatic
   double backfill_slope{};  // deg, design checks only
   Vec2 initial_velocity = Vec2::Zero();  // m/s, of the centre of mass when released
+  // motion = "prescribed" (docs/method.md §11a): the pivot's velocity and the rotation rate.
+  std::vector<std::pair<double, double>> velocity_x, velocity_y, rotation_rate;
+  std::string pivot;  // heel, toe or centre_of_mass
   SourceLocation where;
 };
 

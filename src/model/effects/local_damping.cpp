@@ -52,7 +52,8 @@ void LocalDamping::forces(StepContext& ctx) {
     largest = std::max(largest, block_max_[b]);
   }
   for (const RigidWall* w : walls_) {
-    if (w->body().motion == WallMotion::Fixed) continue;  // held: the base takes any imbalance
+    // Held or moved by the user: what holds or moves it takes any imbalance.
+    if (w->body().motion != WallMotion::Free) continue;
     force += std::hypot(w->body().force.x(), w->body().force.y());
     weight += w->body().mass * g;
   }
