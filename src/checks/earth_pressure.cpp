@@ -30,6 +30,9 @@ EarthPressureFigures measure_earth_pressure(const Scene& scene, int region_index
   f.at_rest_reference = 0.5 * f.k0 * f.unit_weight * f.height * f.height;
   const double below_crack = f.height - f.crack_depth;
   f.active_reference = 0.5 * f.ka * f.unit_weight * below_crack * below_crack;
+  f.kp = 1.0 / f.ka;
+  f.passive_reference = 0.5 * f.kp * f.unit_weight * f.height * f.height +
+                        2.0 * run.cohesion * std::sqrt(f.kp) * f.height;
   if (scene.walls.empty()) return f;
 
   const double release = scene.walls.front().release_time;
@@ -40,6 +43,7 @@ EarthPressureFigures measure_earth_pressure(const Scene& scene, int region_index
   const auto dx = series.column(wall.dx);
   const auto friction = series.column(wall.base_friction);
   double rest_sum = 0.0, rest_height = 0.0, active_sum = 0.0, friction_sum = 0.0;
+  double passive_sum = 0.0;
   std::size_t rest_n = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (t[k] >= 0.5 * release && t[k] < release) {
@@ -47,8 +51,11 @@ EarthPressureFigures measure_earth_pressure(const Scene& scene, int region_index
     } else if (t[k] > release && dx[k] >= 0.001 * f.height && dx[k] <= 0.01 * f.height) {
       active_sum += thrust[k], ++f.active_samples;
       if (!friction.empty()) friction_sum += std::abs(friction[k]);
+    } else if (t[k] > release && -dx[k] >= 0.01 * f.height && -dx[k] <= 0.03 * f.height) {
+      passive_sum += thrust[k], ++f.passive_samples;
     }
   }
+  if (f.passive_samples > 0) f.passive_thrust = passive_sum / f.passive_samples;
   if (rest_n > 0) {
     f.at_rest_thrust = rest_sum / rest_n;
     f.at_rest_height_ratio = rest_height / rest_n / f.height;
@@ -80,6 +87,11 @@ nlohmann::json to_json(const EarthPressureFigures& f) {
           {"active_thrust_N_per_m", f.active_thrust},
           {"active_ratio", f.active_reference > 0 ? f.active_thrust / f.active_reference : 0.0},
           {"active_samples", f.active_samples},
+          {"kp_rankine", f.kp},
+          {"passive_reference_N_per_m", f.passive_reference},
+          {"passive_thrust_N_per_m", f.passive_thrust},
+          {"passive_ratio", f.passive_samples > 0 ? f.passive_thrust / f.passive_reference : 0.0},
+          {"passive_samples", f.passive_samples},
           {"friction_angle_deg", f.friction_angle * 180.0 / std::numbers::pi},
           {"cohesion_Pa", f.cohesion},
           {"tension_crack_depth_m", f.crack_depth},
@@ -90,7 +102,8 @@ nlohmann::json to_json(const EarthPressureFigures& f) {
           {key::kReference, "at rest: 0.5 K0 gamma H^2, K0 = 1 - sin(phi) of the scene; active "
                         "(wall moved 0.001H-0.01H): Rankine-Bell 0.5 Ka gamma (H - z_c)^2, "
                         "z_c = 2c/(gamma sqrt(Ka)), Ka = tan^2(45 - phi/2), phi and c the run's "
-                        "soil's (docs/method.md 8a)"}};
+                        "soil's (docs/method.md 8a); passive (wall pushed 0.01H-0.03H): "
+                        "Rankine-Bell 0.5 Kp gamma H^2 + 2c sqrt(Kp) H, Kp = 1/Ka"}};
 }
 
 }  // namespace sphwall

@@ -1,8 +1,10 @@
 // Earth pressure on a smooth rigid wall (docs/method.md §19): the soil's horizontal thrust while the
 // wall is held, against the at-rest ½ K0 γ H² (K0 = 1 − sin φ, Jaky), and once it has moved
 // away by 0.001 H to 0.01 H, against Rankine–Bell's active ½ Ka γ (H − z_c)² with the tension
-// crack z_c = 2c/(γ√Ka) (Ka = tan²(45° − φ/2); Rankine's ½ Ka γ H² for c = 0), φ and c the
-// strength the run's soil has (docs/method.md §8a).
+// crack z_c = 2c/(γ√Ka) (Ka = tan²(45° − φ/2); Rankine's ½ Ka γ H² for c = 0), and once it has
+// been pushed into the soil by 0.01 H to 0.03 H (a prescribed motion, docs/method.md §11a),
+// against Rankine–Bell's passive ½ Kp γ H² + 2c √Kp H (Kp = 1/Ka), φ and c the strength the
+// run's soil has (docs/method.md §8a).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -23,6 +25,9 @@ struct EarthPressureFigures {
   double at_rest_height_ratio = 0.0;  // point of action / H (1/3 for a linear pressure)
   double active_thrust = 0.0;      // mean while 0.001 H ≤ displacement ≤ 0.01 H
   std::size_t active_samples = 0;
+  double kp = 0.0, passive_reference = 0.0;  // N/m
+  double passive_thrust = 0.0;  // mean while 0.01 H ≤ −displacement ≤ 0.03 H
+  std::size_t passive_samples = 0;
   double active_base_friction = 0.0;  // the base's friction over the same window, N/m
   // The wall's displacement when its thrust first fell to within 5 % of the window's mean
   // (0: never): how far it moved to mobilise the active state.

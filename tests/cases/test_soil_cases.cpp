@@ -149,5 +149,23 @@ TEST(WallPulledAway, ThrustFallsFromAtRestToRankinesActive) {
   EXPECT_NEAR(s[keys::kWall][keys::wall::kFinalDisplacementX].get<double>(), 0.015, 5e-6);
 }
 
+// Pushed into the backfill instead (cases/verification/wall_pushed_passive.toml, φ = 30°), at
+// dx 0.2 m: the thrust while the wall has moved 0.01 H to 0.03 H within 10 % of Rankine's
+// ½ Kp γ H², Kp = 1/Ka at the run's φ' = 28.71° (measured: 0.991 at dx 0.1 m), and about seven
+// times the at-rest one.
+TEST(WallPushedIn, ThrustRisesToRankinesPassive) {
+  const auto file = testing::source_dir() / "cases" / "verification" / "wall_pushed_passive.toml";
+  const auto out = testing::scratch_dir("wall_pushed_passive");
+  const auto result =
+      run_sphwall("run " + file.string() + " -o " + out.string() + " --quiet --set sph.dx=0.2");
+  ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
+  const auto s = read_summary(out);
+  const auto& v = s[keys::kValidation];
+  EXPECT_NEAR(v["kp_rankine"].get<double>(), 2.849, 0.001);  // tan²(45° + 28.71°/2)
+  EXPECT_GT(v["passive_samples"].get<int>(), 5);
+  EXPECT_NEAR(v["passive_ratio"].get<double>(), 1.0, 0.10);
+  EXPECT_GT(v["passive_thrust_N_per_m"].get<double>(), 5.0 * v["at_rest_thrust_N_per_m"].get<double>());
+}
+
 }  // namespace
 }  // namespace sphwall
