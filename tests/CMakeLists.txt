@@ -47,6 +47,7 @@ add_executable(unit_tests
   run/test_wall_summary.cpp
   checks/test_ground_profile.cpp
   checks/test_trial_wedge.cpp
+  checks/test_bearing_resistance.cpp
   checks/test_at_rest_thrust.cpp
   checks/test_slope_stability.cpp
   checks/test_design_checks.cpp

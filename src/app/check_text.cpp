@@ -84,6 +84,21 @@ std::string checks_as_text(const nlohmann::json& c, std::size_t index) {
     }
     out += table("Under the at-rest thrust of the elastic ground as built (method §22b)", rows);
   }
+  if (c.contains(d::kBearing)) {
+    namespace bk = d::bearing;
+    const auto& b = c[d::kBearing];
+    if (!b.value(bk::kApplies, false)) {
+      out += "Bearing resistance (method §22c)\n  " + b.value(bk::kNote, std::string()) + "\n";
+    } else {
+      out += table("Bearing resistance (EN 1997-1 Annex D, method §22c)",
+                   {{"foundation φ', c'", value(b, bk::kFrictionAngle) + "°, " +
+                                              value(b, bk::kCohesion, 1e-3) + " kPa", ""},
+                    {"effective width B'", value(b, bk::kEffectiveWidth), "m"},
+                    {"resistance R", value(b, bk::kResistance, 1e-3), "kN/m"},
+                    {"R/V under the active thrust", value(b, bk::kFactor), ""},
+                    {"R/V under the at-rest thrust", value(b, bk::kAtRestFactor), ""}});
+    }
+  }
   if (c.contains(contract::summary::kSeismic)) {
     const auto& s = c[contract::summary::kSeismic];
     std::vector<std::array<std::string, 3>> rows = {

@@ -28,6 +28,11 @@ ChecksAtGravity checks_at(const RetainedGround& ground, double g) {
   c.at_rest_thrust = at_rest_of(ground, g);
   c.at_rest_wall = wall_stability(ground.wall, c.at_rest_thrust, g);
   c.slope = slope_safety(ground.slope, g);
+  if (ground.foundation) {
+    c.bearing = bearing_resistance(ground.wall.base_width, c.wall, *ground.foundation, g);
+    c.at_rest_bearing =
+        bearing_resistance(ground.wall.base_width, c.at_rest_wall, *ground.foundation, g);
+  }
   return c;
 }
 
@@ -54,6 +59,7 @@ std::string degrees(double radians) {
 DesignChecks design_checks(const Scene& scene, const WallSpec& wall, int curve_points) {
   DesignChecks d;
   d.ground = retained_ground(scene, wall);
+  d.ground.foundation = foundation_under(scene, wall);
   d.messages = d.ground.problems;
   d.messages.insert(d.messages.end(), d.ground.notes.begin(), d.ground.notes.end());
   d.sliding_minimum = scene.sliding_minimum;
@@ -143,8 +149,16 @@ DesignChecks design_checks(const Scene& scene, const WallSpec& wall, int curve_p
   d.at_rest_sliding = critical_gravity([&](double g) { return at_rest(g).sliding; }, from, to);
   d.at_rest_overturning =
       critical_gravity([&](double g) { return at_rest(g).overturning; }, from, to);
-  for (CriticalGravity* c :
-       {&d.sliding, &d.overturning, &d.slope, &d.at_rest_sliding, &d.at_rest_overturning}) {
+  if (ground.foundation) {
+    const auto bearing_at = [&](double g, bool at_rest_load) {
+      const WallStability w = at_rest_load ? at_rest(g) : on_wall(g);
+      return bearing_resistance(ground.wall.base_width, w, *ground.foundation, g).factor;
+    };
+    d.bearing = critical_gravity([&](double g) { return bearing_at(g, false); }, from, to);
+    d.at_rest_bearing = critical_gravity([&](double g) { return bearing_at(g, true); }, from, to);
+  }
+  for (CriticalGravity* c : {&d.sliding, &d.overturning, &d.slope, &d.at_rest_sliding,
+                             &d.at_rest_overturning, &d.bearing, &d.at_rest_bearing}) {
     if (c->gravity) c->times = times_reaching(schedule, *c->gravity, scene.end_time);
   }
   return d;

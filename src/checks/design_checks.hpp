@@ -27,6 +27,8 @@ struct ChecksAtGravity {
   ThrustOnWall at_rest_thrust;
   WallStability at_rest_wall;
   SlopeSafety slope;
+  // EN 1997-1 Annex D under each (§22c), when the wall stands on soil.
+  std::optional<BearingResistance> bearing, at_rest_bearing;
 };
 ChecksAtGravity checks_at(const RetainedGround& ground, double g);
 
@@ -43,6 +45,8 @@ struct DesignChecks {
   // The same under the at-rest thrust: without surcharge every force of F_s and F_t scales with
   // g, so these factors are the same at every g and have no critical g (docs/method.md §22a).
   CriticalGravity at_rest_sliding, at_rest_overturning;
+  // Bearing (§22c): R/V falls with g where the soil's cohesion carries part of R.
+  CriticalGravity bearing, at_rest_bearing;
   double sliding_minimum = 0.0, overturning_minimum = 0.0;
   // The at-rest thrust of the elastic ground as built at design_gravity (§22b): the wall
   // frictional at its soil friction (the run's), bonded and frictionless, and the wall under each.

@@ -13,9 +13,10 @@ namespace key = contract::summary::design;
 
 constexpr char kMethodText[] =
     "trial wedge (Coulomb's plane wedge over the scene's ground, the critical tension crack, "
-    "wall friction); sliding and overturning by paper eq. 31; bearing by the middle third; "
-    "slope by Bishop's simplified circles and plane slips; beside them the same factors under "
-    "the at-rest thrust K0 sigma_v the run starts from; docs/method.md sections 19, 22, 22a, 23.";
+    "wall friction); sliding and overturning by paper eq. 31; the middle third; "
+    "slope by Bishop's simplified circles and plane slips; bearing resistance by EN 1997-1 Annex D "
+    "where the wall stands on soil; beside them the same factors under the at-rest thrust K0 "
+    "sigma_v the run starts from; docs/method.md sections 19, 22, 22a, 22c, 23.";
 
 nlohmann::json number(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json("inf");
@@ -67,7 +68,42 @@ nlohmann::json level_json(const ChecksAtGravity& c, const DesignChecks& d) {
       {key::kActiveForceHorizontal, t.horizontal},
       {key::kAtRestForceHorizontal, c.at_rest_thrust.thrust.horizontal},
       {key::kAtRestSlidingFactor, number(c.at_rest_wall.sliding)},
-      {key::kAtRestOverturningFactor, number(c.at_rest_wall.overturning)}};
+      {key::kAtRestOverturningFactor, number(c.at_rest_wall.overturning)},
+      {key::kBearingFactor, c.bearing ? number(c.bearing->factor) : nlohmann::json()},
+      {key::kAtRestBearingFactor,
+       c.at_rest_bearing ? number(c.at_rest_bearing->factor) : nlohmann::json()}};
+}
+
+// The bearing check at the design g (§22c), or why there is none.
+nlohmann::json bearing_json(const DesignChecks& d) {
+  namespace bk = key::bearing;
+  const auto& soil = d.ground.foundation;
+  if (!soil || !d.design.bearing) {
+    return {{bk::kApplies, false},
+            {bk::kNote, "the wall stands on a fixed boundary, not on soil: there is no bearing "
+                        "resistance to check (EN 1997-1 Annex D needs a soil under the base)"}};
+  }
+  const BearingResistance& b = *d.design.bearing;
+  return {{bk::kApplies, true},
+          {bk::kMethod, b.drained ? "EN 1997-1 Annex D, drained (D.4), strip"
+                                  : "EN 1997-1 Annex D, undrained (D.3), strip"},
+          {bk::kMaterial, soil->material},
+          {bk::kFrictionAngle, degrees(soil->friction_angle)},
+          {bk::kCohesion, soil->cohesion},
+          {bk::kOverburdenDepth, soil->overburden_depth},
+          {bk::kDrained, b.drained},
+          {bk::kEffectiveWidth, b.effective_width},
+          {bk::kNq, b.n_q},
+          {bk::kNc, b.n_c},
+          {bk::kNgamma, b.n_gamma},
+          {bk::kIq, b.i_q},
+          {bk::kIc, b.i_c},
+          {bk::kIgamma, b.i_gamma},
+          {bk::kBaseNormal, d.design.wall.base_normal},
+          {bk::kResistance, b.resistance},
+          {bk::kFactor, number(b.factor)},
+          {bk::kAtRestResistance, d.design.at_rest_bearing->resistance},
+          {bk::kAtRestFactor, number(d.design.at_rest_bearing->factor)}};
 }
 
 nlohmann::json critical_json(const CriticalGravity& c, double unit_gravity) {
@@ -147,6 +183,7 @@ nlohmann::json to_json(const DesignChecks& d) {
   out[key::kMiddleThirdPass] = w.middle_third;
   out[key::kToePressure] = number(w.toe_pressure);
   out[key::kHeelPressure] = number(w.heel_pressure);
+  out[key::kBearing] = bearing_json(d);
   namespace wk = key::wedge;
   nlohmann::json& wedge = out[key::kCriticalWedge];
   wedge = {{wk::kHeel, point(g.wedge.heel)}, {wk::kContactTop, point(g.wedge.contact_top)}};
@@ -176,6 +213,10 @@ nlohmann::json to_json(const DesignChecks& d) {
                                 {ck::kAtRestSliding, critical_json(d.at_rest_sliding, d.unit_gravity)},
                                 {ck::kAtRestOverturning,
                                  critical_json(d.at_rest_overturning, d.unit_gravity)}};
+  if (d.ground.foundation) {
+    out[key::kCriticalGravity][ck::kBearing] = critical_json(d.bearing, d.unit_gravity);
+    out[key::kCriticalGravity][ck::kAtRestBearing] = critical_json(d.at_rest_bearing, d.unit_gravity);
+  }
   return out;
 }
 

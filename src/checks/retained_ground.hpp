@@ -4,6 +4,8 @@
 // block. From the scene alone: no particle, no run.
 #pragma once
 
+#include "checks/bearing_resistance.hpp"
+
 #include "model/soil_strength.hpp"
 
 #include <optional>
@@ -41,6 +43,9 @@ struct RetainedGround {
   // The surface behind the wall is one plane at `backfill_slope` (rad) above the horizontal.
   bool planar_backfill = false;
   double backfill_slope = 0.0;
+
+  // The soil the wall's base stands on (bearing_resistance.hpp); none on a fixed boundary.
+  std::optional<FoundationSoil> foundation;
 
   bool usable() const { return problems.empty(); }
 };

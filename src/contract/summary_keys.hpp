@@ -324,6 +324,31 @@ inline constexpr char kBaseEccentricity[] = "base_eccentricity_m";
 inline constexpr char kMiddleThirdLimit[] = "middle_third_limit_m";  // b/6
 inline constexpr char kMiddleThirdPass[] = "middle_third_pass";
 inline constexpr char kToePressure[] = "toe_pressure_Pa";
+inline constexpr char kBearingFactor[] = "bearing_factor";  // R/V (EN 1997-1 Annex D), or null
+inline constexpr char kAtRestBearingFactor[] = "at_rest_bearing_factor";
+inline constexpr char kBearing[] = "bearing";  // the check at the design g, or why there is none
+namespace bearing {
+inline constexpr char kApplies[] = "applies";
+inline constexpr char kNote[] = "note";
+inline constexpr char kMaterial[] = "foundation_material";
+inline constexpr char kFrictionAngle[] = "friction_angle_deg";
+inline constexpr char kCohesion[] = "cohesion_Pa";
+inline constexpr char kOverburdenDepth[] = "overburden_depth_m";
+inline constexpr char kDrained[] = "drained";
+inline constexpr char kEffectiveWidth[] = "effective_width_m";
+inline constexpr char kNq[] = "n_q";
+inline constexpr char kNc[] = "n_c";
+inline constexpr char kNgamma[] = "n_gamma";
+inline constexpr char kIq[] = "i_q";
+inline constexpr char kIc[] = "i_c";
+inline constexpr char kIgamma[] = "i_gamma";
+inline constexpr char kResistance[] = "resistance_N_per_m";
+inline constexpr char kBaseNormal[] = "base_normal_N_per_m";
+inline constexpr char kFactor[] = "factor";
+inline constexpr char kAtRestResistance[] = "at_rest_resistance_N_per_m";
+inline constexpr char kAtRestFactor[] = "at_rest_factor";
+inline constexpr char kMethod[] = "method";
+}  // namespace bearing
 inline constexpr char kHeelPressure[] = "heel_pressure_Pa";
 // The slope's least factor of safety (a number; the surface that gives it in `slope`).
 inline constexpr char kSlopeFactor[] = "slope_factor";
@@ -376,6 +401,8 @@ inline constexpr char kOverturning[] = "overturning";
 inline constexpr char kSlope[] = "slope";
 inline constexpr char kAtRestSliding[] = "at_rest_sliding";
 inline constexpr char kAtRestOverturning[] = "at_rest_overturning";
+inline constexpr char kBearing[] = "bearing";
+inline constexpr char kAtRestBearing[] = "at_rest_bearing";
 inline constexpr char kTimes[] = "times_s";
 inline constexpr char kNote[] = "note";
 }  // namespace critical

@@ -243,3 +243,51 @@ TEST(DesignChecks, CheckCommandPrintsTheSummarysChecksBeforeAnyStep) {
 
 }  // namespace
 }  // namespace sphwall
+
+namespace sphwall {
+namespace {
+
+// tests/scenes/wall_on_sand.toml: a smooth 3 m × 1.5 m concrete wall on 2 m of sand (φ' = 30°,
+// c = 0, γ = 17.658 kN/m³) behind 3 m of it, nothing in front (q = 0). By hand: V = G = 3 · 1.5
+// · 2400 · 9.81 = 105,948 N/m; H = ½ Ka γ H² = 26,487 N/m (Ka = 1/3, δ = 0, at 1/3 of 3 m);
+// e = 0.25 m (so B' = 1.0 m); i_γ = (1 − H/V)³ = 0.421875; Annex D's N_γ(30°) = 20.09:
+// R = ½ γ B'² N_γ i_γ = 74.84 kN/m and R/V = 0.706, under 1: the surface strip on sand bears
+// less than the wall weighs once the thrust tilts and shifts the resultant.
+TEST(BearingCheck, AWallOnSandGetsAnnexDsResistance) {
+  const Scene scene = scene_of("tests/scenes/wall_on_sand.toml");
+  const DesignChecks d = design_checks(scene, scene.walls.front());
+  ASSERT_TRUE(d.computed());
+  ASSERT_TRUE(d.ground.foundation.has_value());
+  EXPECT_EQ(d.ground.foundation->material, "sand");
+  EXPECT_NEAR(d.ground.foundation->overburden_depth, 0.0, 1e-12);
+  ASSERT_TRUE(d.design.bearing.has_value());
+  const BearingResistance& b = *d.design.bearing;
+  EXPECT_NEAR(d.design.wall.base_normal, 105948.0, 0.5);
+  EXPECT_NEAR(d.design.wall.base_shear, 26487.0, 0.5);
+  EXPECT_NEAR(b.effective_width, 1.0, 1e-6);
+  EXPECT_NEAR(b.i_gamma, 0.421875, 1e-6);
+  EXPECT_NEAR(b.resistance, 0.5 * 17658.0 * 1.0 * 20.0931 * 0.421875, 5.0);
+  EXPECT_NEAR(b.factor, 0.7064, 0.0005);
+  // Under the at-rest thrust (K0 = 0.5: H = 39,731 N/m at 1 m, e = 0.375 m, B' = 0.75 m) less.
+  EXPECT_LT(d.design.at_rest_bearing->factor, b.factor);
+  // summary.json says it applies and gives the factor at each g of the schedule.
+  const nlohmann::json j = to_json(d);
+  EXPECT_TRUE(j[key::kBearing][key::bearing::kApplies].get<bool>());
+  EXPECT_NEAR(j[key::kLevels].back()[key::kBearingFactor].get<double>(), b.factor, 1e-12);
+}
+
+// A wall on the rigid ground: the check says there is nothing to check instead of a number.
+TEST(BearingCheck, AWallOnARigidGroundHasNone) {
+  const Scene scene = scene_of("cases/paper/ramp_3g.toml");
+  const DesignChecks d = design_checks(scene, scene.walls.front());
+  EXPECT_FALSE(d.ground.foundation.has_value());
+  EXPECT_FALSE(d.design.bearing.has_value());
+  const nlohmann::json j = to_json(d);
+  EXPECT_FALSE(j[key::kBearing][key::bearing::kApplies].get<bool>());
+  EXPECT_NE(j[key::kBearing][key::bearing::kNote].get<std::string>().find("fixed boundary"),
+            std::string::npos);
+  EXPECT_TRUE(j[key::kLevels].back()[key::kBearingFactor].is_null());
+}
+
+}  // namespace
+}  // namespace sphwall
