@@ -123,7 +123,7 @@ std::vector<DummyPoint> fill_behind_polyline(const std::vector<Vec2>& line, doub
 }
 
 EdgeProximity nearest_edge(const std::vector<Vec2>& poly, const Vec2& p) {
-  EdgeProximity best{std::numeric_limits<double>::max(), Vec2::Zero(), Vec2::Zero()};
+  EdgeProximity best{std::numeric_limits<double>::max(), Vec2::Zero(), Vec2::Zero(), 0};
   for (std::size_t k = 0; k < poly.size(); ++k) {
     const Vec2& a = poly[k];
     const Vec2& b = poly[(k + 1) % poly.size()];
@@ -131,7 +131,7 @@ EdgeProximity nearest_edge(const std::vector<Vec2>& poly, const Vec2& p) {
     const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
     const Vec2 q = a + t * d;
     const double dist = (p - q).norm();
-    if (dist < best.distance) best = {dist, q, -left_normal(a, b)};
+    if (dist < best.distance) best = {dist, q, -left_normal(a, b), k};
   }
   return best;
 }

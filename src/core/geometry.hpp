@@ -49,6 +49,7 @@ struct EdgeProximity {
   double distance;
   Vec2 nearest;
   Vec2 outward_normal;
+  std::size_t edge = 0;  // the nearest edge, from vertex `edge` to the next
 };
 EdgeProximity nearest_edge(const std::vector<Vec2>& polygon, const Vec2& p);
 

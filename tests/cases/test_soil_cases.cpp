@@ -167,5 +167,31 @@ TEST(WallPushedIn, ThrustRisesToRankinesPassive) {
   EXPECT_GT(v["passive_thrust_N_per_m"].get<double>(), 5.0 * v["at_rest_thrust_N_per_m"].get<double>());
 }
 
+// A wall on a sand foundation (tests/scenes/wall_on_sand.toml, dx 0.2 m, 2 s, a quasi-static
+// stage): its base takes the base's friction from the soil under it, not the back's (smooth
+// here). With μ = 0 it slides away on the soil (measured 715 mm); with μ = 0.5 (F_s = 2.0 under
+// the active thrust) it slides less, and it tips into the foundation, whose bearing the checks
+// put at R/V = 0.706 (docs/method.md §22c): measured 280 mm and 5.5°.
+TEST(WallOnSoil, ItsBaseTakesTheBaseFrictionAndTheGroundYieldsUnderIt) {
+  const auto file = testing::source_dir() / "tests" / "scenes" / "wall_on_sand.toml";
+  auto run = [&](const std::string& mu) {
+    const auto out = testing::scratch_dir("wall_on_sand_" + mu);
+    const auto result = run_sphwall(
+        "run " + file.string() + " -o " + out.string() +
+        " --quiet --set sph.dx=0.2 --set time.end=2.0 --set local_damping.until=2.0"
+        " --set sph.kernel=wendland_c2 --set sph.h_over_dx=1.5"
+        " --set walls.retaining.base_friction=" + mu);
+    EXPECT_EQ(result.exit_code, contract::kOk) << result.output;
+    return read_summary(out);
+  };
+  const auto smooth = run("0.0"), rough = run("0.5");
+  const double slid_smooth = smooth[keys::kWall][keys::wall::kFinalDisplacementX].get<double>();
+  const double slid_rough = rough[keys::kWall][keys::wall::kFinalDisplacementX].get<double>();
+  EXPECT_GT(slid_smooth, 1.5 * slid_rough);
+  EXPECT_GT(rough[keys::kWall][keys::wall::kFinalTilt].get<double>(), 1.0);
+  EXPECT_LT(rough[keys::kDesignChecks][contract::summary::design::kBearing]
+                 [contract::summary::design::bearing::kFactor].get<double>(), 1.0);
+}
+
 }  // namespace
 }  // namespace sphwall

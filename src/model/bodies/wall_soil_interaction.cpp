@@ -12,12 +12,11 @@ Vec2 penalty_force(double mass, double signed_distance, const Vec2& outward_norm
 }
 
 WallSoilInteraction::WallSoilInteraction(std::size_t first_dummy, std::size_t end_dummy,
-                                         double soil_friction, double shear_capacity,
-                                         double contact_distance)
+                                         Face faces, Face base, double contact_distance)
     : first_(first_dummy),
       end_(end_dummy),
-      soil_friction_(soil_friction),
-      shear_capacity_(shear_capacity),
+      faces_(faces),
+      base_(base),
       contact_distance_(contact_distance) {}
 
 WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
@@ -55,7 +54,8 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
     Vec2 contact =
         penalty_force(p.mass[i], signed_distance, normal, contact_distance_, ctx.stable_dt);
     const double normal_load = (on_soil + contact).dot(normal);
-    const bool resists_shear = soil_friction_ > 0.0 || shear_capacity_ > 0.0;
+    const Face& face = edge.edge == 0 ? base_ : faces_;
+    const bool resists_shear = face.friction > 0.0 || face.shear_capacity > 0.0;
     if (resists_shear && normal_load > 0.0 && ctx.stable_dt > 0.0) {
       // docs/method.md §13, part 3: the shear that would stop the sliding within the step,
       // from the relative velocity and every other force on the particle (a^i holds them all
@@ -65,7 +65,7 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
       const Vec2 tangential = to_stop - to_stop.dot(normal) * normal;
       const double needed = tangential.norm();
       if (needed > 0.0) {
-        const double strength = soil_friction_ * normal_load + shear_capacity_;
+        const double strength = face.friction * normal_load + face.shear_capacity;
         const double magnitude = std::min(strength, p.mass[i] * needed);
         contact -= magnitude * tangential / needed;
       }

@@ -8,7 +8,9 @@
 //   f_n = 2 m_i (d0 − d) / Δt² (χ = 0): it grows with depth and always points out of the wall.
 // - Friction: Coulomb, |f_τ| ≤ μ_s f_n with f_n the soil's normal load on that particle (pair
 //   terms and penalty), only where that load presses the particle onto the wall; opposing the
-//   tangential velocity relative to the wall and never reversing it in one step.
+//   tangential velocity relative to the wall and never reversing it in one step. μ_s and the
+//   adhesion are the back's on every face but the base (the outline's first edge, heel to
+//   toe), which takes the base's own: a wall on a soil foundation (docs/method.md §13).
 // The wall receives −(all of these): equal and opposite, summed in particle order.
 #pragma once
 
@@ -36,8 +38,12 @@ class WallSoilInteraction {
  public:
   // The shear on a pressing particle is at most soil_friction × its normal load +
   // shear_capacity (the adhesion c_w times the particle's share dx of the back).
-  WallSoilInteraction(std::size_t first_dummy, std::size_t end_dummy, double soil_friction,
-                      double shear_capacity, double contact_distance);
+  struct Face {
+    double friction = 0.0;        // μ_s (tan δ on the back, μ on the base)
+    double shear_capacity = 0.0;  // adhesion × dx, N/m
+  };
+  WallSoilInteraction(std::size_t first_dummy, std::size_t end_dummy, Face faces, Face base,
+                      double contact_distance);
 
   // Adds penalty and friction accelerations to the soil; returns the soil's load on the wall:
   // the pair forces its dummies gave the soil taken back, and the penalty and friction.
@@ -49,8 +55,7 @@ class WallSoilInteraction {
     return static_cast<std::size_t>(j) >= first_ && static_cast<std::size_t>(j) < end_;
   }
   std::size_t first_, end_;
-  double soil_friction_;
-  double shear_capacity_;
+  Face faces_, base_;
   double contact_distance_;
   std::vector<Vec2> force_;  // per soil particle, on the wall
   std::vector<double> torque_, moment_;

@@ -21,7 +21,9 @@ void declare_wall_parameters(Declarations& w) {
          "top width t (≤ b; the back leans by b − t, the front is vertical)");
   w.real("density", "kg/m^3", "2400.0", {0.0, 30000.0, true}, "wall density (concrete)");
   w.real("base_friction", "-", "0.3", {0.0, 10.0},
-         "Coulomb friction μ between wall base and ground");
+         "Coulomb friction μ between wall base and ground, or the soil it stands on");
+  w.real("base_adhesion", "Pa", "0.0", {0.0, 1e9},
+         "adhesion between the wall's base and a soil foundation under it (docs/method.md §13)");
   w.real("soil_friction", "-", "0.0", {0.0, 10.0},
          "Coulomb friction tan δ between soil and wall back (0: smooth wall)");
   w.real("soil_adhesion", "Pa", "0.0", {0.0, 1e9},
@@ -83,7 +85,7 @@ WallSpec read_wall_spec(const Section& t, std::vector<Diagnostic>& errors) {
       {&WallSpec::height, "height"},         {&WallSpec::base_width, "base_width"},
       {&WallSpec::top_width, "top_width"},   {&WallSpec::density, "density"},
       {&WallSpec::base_friction, "base_friction"}, {&WallSpec::soil_friction, "soil_friction"},
-      {&WallSpec::soil_adhesion, "soil_adhesion"},
+      {&WallSpec::soil_adhesion, "soil_adhesion"}, {&WallSpec::base_adhesion, "base_adhesion"},
       {&WallSpec::release_time, "release_time"},   {&WallSpec::zero_time, "zero_time"},
       {&WallSpec::contact_distance_over_dx, "contact_distance_over_dx"},
       {&WallSpec::backfill_slope, "backfill_slope"}, {&WallSpec::tilt, "tilt"},

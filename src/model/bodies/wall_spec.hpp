@@ -22,6 +22,7 @@ struct WallSpec {
   double base_friction{};
   double soil_friction{};
   double soil_adhesion{};  // c_w, Pa
+  double base_adhesion{};  // Pa, on a soil foundation
   std::string motion;
   double release_time{};
   double zero_time{};
