@@ -101,10 +101,15 @@ int main(int argc, char** argv) {
   int ensemble_runs = 0;
   auto* ensemble = study_cmd->add_option(
       "--ensemble", ensemble_runs,
-      "N >= 2 runs more, at the finest dx (the scene's without --refine), whose soil lattices "
-      "differ by the seed 1..N of a perturbation: each quantity's spread from round-off");
+      "N >= 2 runs more, at the finest dx (the scene's without --refine) or --ensemble-dx, whose "
+      "soil lattices differ by the seed 1..N of a perturbation: each quantity's spread");
   study_cmd->add_option("--perturbation", study.perturbation,
                         "the ensemble's lattice perturbation, relative to dx (default 1e-9)");
+  double ensemble_dx = 0.0;
+  auto* ensemble_dx_option = study_cmd->add_option(
+      "--ensemble-dx", ensemble_dx,
+      "the ensemble's lattice spacing dx (m; default: the finest of --refine, the scene's own "
+      "without it), e.g. 0.2 for a spread that costs little beside a fine refinement");
   study_cmd->add_option("-o,--output", study.output, "study folder (default: study)");
   study_cmd->add_option("--vary", study.vary,
                         "also run the refinement with a setting changed: key=v1,v2 (h_over_dx, "
@@ -244,6 +249,7 @@ int main(int argc, char** argv) {
     }
     if (*study_cmd) {
       if (ensemble->count() > 0) study.ensemble = ensemble_runs;
+      if (ensemble_dx_option->count() > 0) study.ensemble_dx = ensemble_dx;
       return study_command(study);
     }
     if (*render_cmd) return FiguresModule()->render(render);

@@ -209,6 +209,13 @@ bool check_ensemble(const StudyOptions& o, std::string& error) {
         o.perturbation);
     return false;
   }
+  if (o.ensemble_dx && !(*o.ensemble_dx > 0.0 && std::isfinite(*o.ensemble_dx))) {
+    error = fmt::format(
+        "--ensemble-dx {:g}: give the ensemble's lattice spacing in metres, above 0, e.g. "
+        "--ensemble-dx 0.2",
+        *o.ensemble_dx);
+    return false;
+  }
   return true;
 }
 
@@ -225,6 +232,9 @@ int study_command(const StudyOptions& o) {
     parse_refine(o.refine, spacings, error);
   }
   if (error.empty() && o.ensemble) check_ensemble(o, error);
+  if (error.empty() && o.ensemble_dx && !o.ensemble) {
+    error = "--ensemble-dx sets the ensemble's spacing: give --ensemble N with it";
+  }
   if (error.empty() && spacings.empty() && !o.vary.empty()) {
     error = "--vary changes the refinement's settings: give --refine dx1,dx2,dx3 with it";
   }
@@ -242,14 +252,16 @@ int study_command(const StudyOptions& o) {
     }
   }
 
-  // Every run first (the ensemble at the refinement's finest spacing, or the scene's own),
-  // then the study from their summaries.
+  // Every run first (the ensemble at --ensemble-dx, else the refinement's finest spacing, else
+  // the scene's own), then the study from their summaries.
   std::vector<StudyRun> runs;
   for (const Variant& variant : variants) {
     for (double dx : spacings) runs.push_back(refinement_run(o, variant, dx));
   }
-  std::optional<double> ensemble_dx;
-  if (!spacings.empty()) ensemble_dx = *std::min_element(spacings.begin(), spacings.end());
+  std::optional<double> ensemble_dx = o.ensemble_dx;
+  if (!ensemble_dx && !spacings.empty()) {
+    ensemble_dx = *std::min_element(spacings.begin(), spacings.end());
+  }
   if (o.ensemble) {
     for (StudyRun& r : ensemble_runs(o, ensemble_dx)) runs.push_back(std::move(r));
   }

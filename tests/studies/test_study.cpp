@@ -227,6 +227,50 @@ TEST(StudyEnsemble, WithARefinementRunsAtItsFinestSpacing) {
   expect_statistics_of_the_seed_runs(out, block);
 }
 
+// --ensemble-dx puts the seeds at a spacing of their own (here the refinement's coarsest, where
+// they cost least), and the ensemble block says so; the refinement is the same.
+TEST(StudyEnsemble, AtEnsembleDxRunsThereBesideTheRefinement) {
+  const auto scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const auto out = testing::scratch_dir("study_ensemble_dx");
+  const auto result = run_sphwall("study " + scene.string() +
+                                  " --refine 0.2,0.15,0.1 --ensemble 2 --ensemble-dx 0.2 "
+                                  "--perturbation 1e-3 -o " +
+                                  out.string() + " --quiet --set time.end=0.02");
+  ASSERT_EQ(result.exit_code, contract::kOk) << result.output;
+  const auto study = read_manifest(out);
+  ASSERT_EQ(study["variants"][0]["runs"].size(), 3u);
+  EXPECT_EQ(study["variants"][0]["runs"][2]["dx"].get<double>(), 0.1);  // the finest, as before
+  const auto& block = study[contract::study::kEnsemble];
+  EXPECT_EQ(block[ensemble::kDx].get<double>(), 0.2);
+  EXPECT_EQ(block[ensemble::kAmplitude].get<double>(), 1e-3);
+  for (const char* seed : {"seed_1", "seed_2"}) {
+    EXPECT_EQ(testing::read_summary(out / "ensemble" / seed)[keys::kDx].get<double>(), 0.2)
+        << seed;
+  }
+  expect_statistics_of_the_seed_runs(out, block);
+  EXPECT_NE(result.output.find("ensemble of 2 seeds at dx = 0.2 m, perturbation 0.001 dx"),
+            std::string::npos)
+      << result.output;
+}
+
+TEST(StudyEnsemble, RefusesAnEnsembleDxWithoutAnEnsembleOrAtZero) {
+  const auto scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
+  const auto out = testing::scratch_dir("study_bad_ensemble_dx");
+  const auto alone = run_sphwall("study " + scene.string() +
+                                 " --refine 0.2,0.15,0.1 --ensemble-dx 0.2 -o " + out.string());
+  EXPECT_EQ(alone.exit_code, contract::kBadInput);
+  EXPECT_NE(alone.output.find("--ensemble-dx sets the ensemble's spacing: give --ensemble N"),
+            std::string::npos)
+      << alone.output;
+  const auto negative = run_sphwall("study " + scene.string() +
+                                    " --ensemble 2 --ensemble-dx 0 -o " + out.string());
+  EXPECT_EQ(negative.exit_code, contract::kBadInput);
+  EXPECT_NE(negative.output.find("--ensemble-dx 0: give the ensemble's lattice spacing"),
+            std::string::npos)
+      << negative.output;
+  EXPECT_FALSE(std::filesystem::exists(out / contract::kStudyManifest));
+}
+
 TEST(StudyEnsemble, RefusesFewerThanTwoRunsAndABadAmplitude) {
   const auto scene = testing::source_dir() / "tests" / "scenes" / "backfill_wall.toml";
   const auto out = testing::scratch_dir("study_bad_ensemble");
