@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <optional>
 
@@ -30,11 +31,11 @@ std::optional<contract::WallContactState> final_contact_state(const nlohmann::js
   return code ? contract::wall_contact_state_of(*code) : std::nullopt;
 }
 
-// What followed the overturning, from wall.rest_time_s and wall.final_contact_state: " and came
-// to rest lying on its face at t = 1.4 s", " and came to rest at t = 1.4 s (on another edge or
-// corner)", or, with no rest time (the summary that writes an overturned time writes a rest
-// time whenever the wall's last sample is at rest), " and was still moving at the end of the
-// run (lying on its face)".
+// What followed the overturning, from wall.rest_time_s and wall.final_contact_state: " It came
+// to rest lying on its face at t = 1.4 s.", " It came to rest at t = 1.4 s (on another edge or
+// corner).", or, with no rest time (the summary that writes an overturned time writes a rest
+// time whenever the wall's last sample is at rest), " It was still moving at the end of the
+// run (lying on its face)."
 std::string after_overturning(const nlohmann::json& summary) {
   using contract::WallContactState;
   const auto rest = number_at(summary, keys::path(keys::kWall, keys::wall::kRestTime));
@@ -42,14 +43,14 @@ std::string after_overturning(const nlohmann::json& summary) {
   const std::string state_name =
       state ? std::string(contract::wall_contact_state_name(*state)) : std::string();
   if (!rest) {
-    return " and was still moving at the end of the run" +
-           (state ? " (" + state_name + ")" : std::string());
+    return " It was still moving at the end of the run" +
+           (state ? " (" + state_name + ")" : std::string()) + ".";
   }
   const std::string when = "t = " + format_significant(*rest, 3) + " s";
   if (state == WallContactState::LyingOnFace || state == WallContactState::LyingOnBack) {
-    return " and came to rest " + state_name + " at " + when;
+    return " It came to rest " + state_name + " at " + when + ".";
   }
-  return " and came to rest at " + when + (state ? " (" + state_name + ")" : std::string());
+  return " It came to rest at " + when + (state ? " (" + state_name + ")" : std::string()) + ".";
 }
 
 // When a wall that did not overturn came to rest (wall.rest_time_s), and how long after g
@@ -71,11 +72,12 @@ std::string rest_sentence(const nlohmann::json& summary) {
       s += fmt::format(", {} s after g reached its largest value", format_significant(*rest - *peak, 3));
     }
   }
+  s += ".";
   if (end_speed) {
-    s += fmt::format("; its speed at the end is {} mm/s",
+    s += fmt::format(" Its speed at the end is {} mm/s.",
                      format_significant(1000.0 * std::abs(*end_speed), 3));
   }
-  return s + ".";
+  return s;
 }
 
 // One row per change of the wall's contact (wall.contact_history): its time and state; false
@@ -238,18 +240,19 @@ std::string outcome_sentence(const nlohmann::json& summary, const std::string& g
         number_at(summary, keys::path(keys::kWall, wall::kFinalTilt)).value_or(*tilt);
     const bool slid = contract::wall_slid(*moved);
     const bool tilted = contract::wall_tilted(*tilt);
+    // One thing a sentence: how the wall moved, where it ends, when it stopped, the checks,
+    // the onsets, the paper.
     if (const auto overturned =
             number_at(summary, keys::path(keys::kWall, wall::kOverturnedTime))) {
-      text += fmt::format(
-          "With {}, the wall overturned at t = {} s{}; it ends {} from where it "
-          "stood, tilted {}.",
-          gravity_text, format_significant(*overturned, 3), after_overturning(summary),
-          millimetres(final_x), degrees(final_tilt));
+      text += fmt::format("With {}, the wall overturned at t = {} s.{} It ends {} from where it "
+                          "stood, tilted {}.",
+                          gravity_text, format_significant(*overturned, 3),
+                          after_overturning(summary), millimetres(final_x), degrees(final_tilt));
     } else if (!slid && !tilted) {
-      text += fmt::format("With {}, the wall stayed: it moved at most {} and tilted at most {}.",
+      text += fmt::format("With {}, the wall stayed. It moved at most {} and tilted at most {}.",
                           gravity_text, millimetres(*moved), degrees(*tilt));
     } else {
-      text += fmt::format("With {}, the wall {}{}{}; it ends {} from where it stood, tilted {}.",
+      text += fmt::format("With {}, the wall {}{}{}. It ends {} from where it stood, tilted {}.",
                           gravity_text, slid ? "slid " + millimetres(*moved) : std::string(),
                           slid && tilted ? " and " : "",
                           tilted ? "tilted " + degrees(*tilt) : std::string(), millimetres(final_x),
@@ -260,16 +263,27 @@ std::string outcome_sentence(const nlohmann::json& summary, const std::string& g
       text += " " + checks;
     }
     namespace paper = keys::paper;
-    const std::string note = text_at(summary, keys::path(keys::kPaperComparison, paper::kNote));
-    const std::string caveat = note.empty() ? "" : " (" + note + ")";
     if (const auto published =
             number_at(summary, keys::path(keys::kPaperComparison, paper::kPaperDisplacementMm))) {
-      text += fmt::format(" The paper reports a final displacement of {} mm{}.",
-                          format_significant(*published, 3), caveat);
+      text += fmt::format(" The paper reports a final displacement of {} mm.",
+                          format_significant(*published, 3));
     }
     if (const auto published =
             number_at(summary, keys::path(keys::kPaperComparison, paper::kPaperTiltDeg))) {
-      text += fmt::format(" The paper reports a tilt of {}{}.", degrees(*published), caveat);
+      text += fmt::format(" The paper reports a tilt of {}.", degrees(*published));
+    }
+    // The summary's note, a sentence each of its parts: "geometry reconstructed, ...; our final
+    // displacement is 2.96 × the paper's, within a factor 3".
+    std::string note = text_at(summary, keys::path(keys::kPaperComparison, paper::kNote));
+    for (std::size_t at = 0; !note.empty();) {
+      const std::size_t end = note.find("; ", at);
+      std::string part = note.substr(at, end == std::string::npos ? std::string::npos : end - at);
+      if (!part.empty()) {
+        part[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(part[0])));
+        text += " " + part + ".";
+      }
+      if (end == std::string::npos) break;
+      at = end + 2;
     }
     return text;
   }

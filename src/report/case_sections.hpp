@@ -24,10 +24,11 @@ mstch::array effect_rows(const nlohmann::json& summary);
 // Particles, steps, times, throughput and threads.
 mstch::map run_statistics(const nlohmann::json& summary);
 
-// One paragraph: what happened (stayed / slid x mm / tilted y° / overturned at t = X s, then
-// came to rest lying on its face at t = Y s or was still moving), the limit-equilibrium checks
-// beside the simulated onsets in numbers (report/limit_equilibrium_text.hpp), and the
-// published result.
+// The outcome in short sentences, each about one thing: what happened (stayed / slid x mm /
+// tilted y° / overturned at t = X s), where the wall ends, when it came to rest (lying on its
+// face at t = Y s) or that it was still moving, the limit-equilibrium checks beside the
+// simulated onsets in numbers (report/limit_equilibrium_text.hpp), and the published result
+// with the summary's note on it, a sentence each of its parts.
 std::string outcome_sentence(const nlohmann::json& summary, const std::string& gravity_text);
 
 }  // namespace sphwall::report

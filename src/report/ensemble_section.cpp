@@ -111,11 +111,11 @@ mstch::node ensemble_section(const nlohmann::json& manifest, const std::string& 
   const std::string intro = fmt::format(
       "{} runs of the scene at dx = {} mm whose soil particles start moved by a pseudo-random "
       "offset of at most {} dx per coordinate, seeds 1 to {} (docs/method.md §26): how far "
-      "round-off sized differences grow. A quantity whose sample standard deviation stays below "
-      "{} % of its mean is reproducible; otherwise chaotic, and its result is the band from min "
-      "to max.{}",
+      "small differences of the initial state grow. A quantity whose sample standard deviation "
+      "stays below {} % of its mean is reproducible; otherwise chaotic, and its result is the "
+      "band from min to max.{}",
       block->value(keys::kCount, 0), dx ? format_significant(*dx * 1e3, 4) : "—",
-      format_significant(block->value(keys::kAmplitude, 0.0), 3), block->value(keys::kCount, 0),
+      fmt::format("{:g}", block->value(keys::kAmplitude, 0.0)), block->value(keys::kCount, 0),
       format_significant(100.0 * block->value(keys::kThreshold, keys::kReproducibleSpread), 2),
       this_run);
   return mstch::map{

@@ -1,4 +1,4 @@
-// The "Ensemble: spread from round-off" part of the report of a study's run (docs/method.md
+// The "Ensemble: the spread over seeds" part of the report of a study's run (docs/method.md
 // §26): for each study quantity, its mean, sample standard deviation, extremes and relative
 // spread over the runs that differ only by the seed of the lattice perturbation, its verdict
 // (reproducible below 10 %, else chaotic), and a sentence of each from those numbers: mean ± std

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -43,6 +44,17 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
   return text;
 }
 
+// The clauses as sentences, each about one thing: capitalised, each ending in a full stop.
+std::string sentences(const std::vector<std::string>& clauses) {
+  std::vector<std::string> out;
+  for (std::string clause : clauses) {
+    if (clause.empty()) continue;
+    clause[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(clause[0])));
+    out.push_back(clause + ".");
+  }
+  return joined(out, " ");
+}
+
 const nlohmann::json* design_of(const nlohmann::json& summary) {
   const nlohmann::json* d = find_path(summary, keys::kDesignChecks);
   return d != nullptr && d->is_object() ? d : nullptr;
@@ -50,15 +62,6 @@ const nlohmann::json* design_of(const nlohmann::json& summary) {
 
 bool computed(const nlohmann::json& d) {
   return text_at(d, design::kStatus) != design::status::kNotComputed;
-}
-
-// "3 g" (the design gravity in the schedule's 1 g), or in m/s² when the summary has no 1 g.
-std::string design_gravity_text(const nlohmann::json& d) {
-  const auto design_g = number_at(d, design::kDesignGravity);
-  const auto unit = number_at(d, design::kUnitGravity);
-  if (design_g && unit && *unit > 0.0) return in_g(*design_g / *unit);
-  if (design_g) return number(*design_g) + " m/s²";
-  return "the design gravity";
 }
 
 // "t = 2.46 s", "t = 1 s and 5 s"; empty when the list holds no time.
@@ -179,7 +182,8 @@ std::string assumption_text(const nlohmann::json& summary, const nlohmann::json&
     clauses.push_back("no figure of the summary shows which of its assumptions differs" +
                       (figures.empty() ? std::string() : " (" + joined(figures, "; ") + ")"));
   }
-  return lead + ": " + joined(clauses, "; ") + ".";
+  clauses.insert(clauses.begin(), lead);
+  return sentences(clauses);
 }
 
 std::string millimetres(double metres) { return number(metres * 1e3) + " mm"; }
@@ -209,9 +213,9 @@ const FailureMode& overturning_mode() {
       design::critical::kOverturning,
       onsets::kWallTilting,
       "F_t",
-      "its overturning factor",
-      fmt::format("it tilted past {}° from", number(contract::kTiltedDeg)),
-      fmt::format("it did not tilt past {}°", number(contract::kTiltedDeg))};
+      "the wall's overturning factor",
+      fmt::format("the wall tilted past {}° from", number(contract::kTiltedDeg)),
+      fmt::format("the wall did not tilt past {}°", number(contract::kTiltedDeg))};
   return mode;
 }
 
@@ -252,6 +256,14 @@ std::optional<double> factor_on_curve(const nlohmann::json& design_checks, const
     return f0.get<double>() + s * (f1.get<double>() - f0.get<double>());
   }
   return std::nullopt;
+}
+
+std::string design_gravity_text(const nlohmann::json& d) {
+  const auto design_g = number_at(d, design::kDesignGravity);
+  const auto unit = number_at(d, design::kUnitGravity);
+  if (design_g && unit && *unit > 0.0) return in_g(*design_g / *unit);
+  if (design_g) return number(*design_g) + " m/s²";
+  return "the design gravity";
 }
 
 std::string design_factors_sentence(const nlohmann::json& summary) {
@@ -296,8 +308,14 @@ std::string critical_gravity_sentence(const nlohmann::json& summary) {
   for (const FailureMode* mode : {&sliding_mode(), &overturning_mode(), &slope_mode()}) {
     clauses.push_back(critical_clause(*d, *mode));
   }
-  const std::string text = joined(clauses, ", ");
-  return text.empty() ? text : "Limit equilibrium: " + text + ".";
+  if (joined(clauses, "").empty()) return {};
+  // "Limit equilibrium: " before the first factor's sentence, one sentence a factor.
+  for (auto& clause : clauses) {
+    if (clause.empty()) continue;
+    clause = "Limit equilibrium: " + clause;
+    break;
+  }
+  return sentences(clauses);
 }
 
 std::string onsets_sentence(const nlohmann::json& summary) {
@@ -308,7 +326,8 @@ std::string onsets_sentence(const nlohmann::json& summary) {
   for (const FailureMode* mode : {&sliding_mode(), &overturning_mode(), &slope_mode()}) {
     clauses.push_back(onset_clause(summary, d, *mode));
   }
-  return "The run: " + joined(clauses, ", ") + ".";
+  clauses.front() = "The run: " + clauses.front();
+  return sentences(clauses);
 }
 
 std::string differing_assumption_sentence(const nlohmann::json& summary) {

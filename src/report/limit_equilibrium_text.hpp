@@ -38,19 +38,22 @@ std::optional<double> factor_value(const nlohmann::json& design, const std::stri
 std::optional<double> factor_on_curve(const nlohmann::json& design, const std::string& key,
                                       double gravity_over_g);
 
+// "3 g": design_checks' design gravity in the schedule's 1 g, or in m/s² when it has no 1 g.
+std::string design_gravity_text(const nlohmann::json& design_checks);
+
 // "At the design 3 g the limit-equilibrium checks give F_s = 1.99 (≥ 1.3), F_t = 16.4 (≥ 1.5)
 // and F_slope = 0.913 (< 1)." Without a check, why none could be made. Empty without
 // design_checks.
 std::string design_factors_sentence(const nlohmann::json& summary);
 
 // "Limit equilibrium: the wall's sliding factor falls to 1 at 9.45 g (not reached in the
-// run), ..., the slope's factor falls to 1 at 2.46 g (t = 2.46 s)." Empty without
-// design_checks.critical_gravity.
+// run). ... The slope's factor falls to 1 at 2.46 g (t = 2.46 s)." A sentence a factor; empty
+// without design_checks.critical_gravity.
 std::string critical_gravity_sentence(const nlohmann::json& summary);
 
-// "The run: the wall slid from 2.76 g (t = 2.76 s; 0.292 × its critical g), it did not tilt
-// past 0.1°, the slope failed at 2.16 g (t = 2.16 s; 0.878 × its critical g)." Empty without
-// simulated_onsets.
+// "The run: the wall slid from 2.76 g (t = 2.76 s; 0.292 × its critical g). The wall did not
+// tilt past 0.1°. The slope failed at 2.16 g (t = 2.16 s; 0.878 × its critical g)." A sentence
+// an onset; empty without simulated_onsets.
 std::string onsets_sentence(const nlohmann::json& summary);
 
 // Where the sliding check passes at the design g but the simulated wall slid more than 0.01 H

@@ -2,7 +2,7 @@
 // (`sphwall study`: STUDY/runs/VARIANT/dx_*/ or STUDY/ensemble/seed_K/ beside STUDY/study.json):
 // every run's error in the study's primary quantity against its wall time, the observed order of
 // convergence of each variant, the discretisation uncertainty of every quantity beside the
-// round-off spread (report/uncertainty_section.hpp) and the study's figures
+// spread over the ensemble's seeds (report/uncertainty_section.hpp) and the study's figures
 // (report/study_plots.hpp); with an ensemble, the spread of each quantity over its seeds
 // (report/ensemble_section.hpp).
 #pragma once

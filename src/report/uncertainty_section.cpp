@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "contract/run_folder.hpp"
 #include "report/figure_style.hpp"
@@ -20,9 +22,43 @@ namespace un = keys::uncertainty;
 namespace kinds = keys::uncertainty::kind;
 namespace next = keys::next_halving;
 
-// The dotted path of a quantity's fit: the baseline's over dx, or the Courant number's.
-std::optional<std::string> fit_path(const json& study, const std::string& quantity,
-                                    bool time_step) {
+// The spread over the ensemble's seeds, when it has one of `quantity`.
+std::optional<double> seeds_spread(const json& study, const std::string& quantity) {
+  return number_at(study, ensemble_std_key(quantity));
+}
+
+// The columns: header, column name.
+const std::pair<const char*, const char*> kColumns[] = {
+    {"quantity", "quantity"},
+    {"finest run", "finest"},
+    {"convergence", un::kKind},
+    {"order p", un::kObservedOrder},
+    {"extrapolated", un::kExtrapolatedValue},
+    {"U", un::kUncertainty},
+    {"band from", un::kBandLow},
+    {"band to", un::kBandHigh},
+    {"GCI fine [%]", un::kGciFine},
+    {"std over seeds", "seeds_std"},
+    {"dominant", "dominant"},
+    {"next halving [s]", next::kWallSeconds},
+    {"error it removes", next::kErrorRemoved}};
+
+// Which error bar is the larger, in words; empty when one is missing.
+std::string dominant(std::optional<double> discretisation, std::optional<double> seeds) {
+  if (!discretisation || !seeds) return "";
+  return *discretisation > *seeds ? "discretisation" : "seeds";
+}
+
+// The first letter in upper case: a clause that begins a sentence.
+std::string capitalised(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+}  // namespace
+
+std::optional<std::string> quantity_fit_path(const json& study, const std::string& quantity,
+                                             bool time_step) {
   if (time_step) {
     const std::string path = std::string(keys::kTimeStep) + "." + keys::time_step::kQuantities +
                              "." + quantity + ".";
@@ -38,43 +74,24 @@ std::optional<std::string> fit_path(const json& study, const std::string& quanti
   return std::nullopt;
 }
 
-// Where study.json holds the ensemble's standard deviation of `quantity`.
-std::string roundoff_spread_key(const std::string& quantity) {
+std::string ensemble_std_key(const std::string& quantity) {
   return std::string(keys::kEnsemble) + "." + keys::ensemble::kStatistics + "." + quantity + "." +
          keys::ensemble::statistics::kStd;
 }
 
-// The spread of the ensemble, when it has one of `quantity`.
-std::optional<double> roundoff_spread(const json& study, const std::string& quantity) {
-  return number_at(study, roundoff_spread_key(quantity));
+std::string ensemble_measured_at(const json& study) {
+  const json* block = find_path(study, keys::kEnsemble);
+  if (block == nullptr || !block->is_object()) return "";
+  namespace e = keys::ensemble;
+  const auto dx = number_at(*block, e::kDx);
+  return fmt::format("{} seeds at dx = {} mm, each soil lattice moved by up to {} dx",
+                     block->value(e::kCount, 0),
+                     dx ? format_significant(*dx * 1e3, 4) : std::string("—"),
+                     fmt::format("{:g}", block->value(e::kAmplitude, 0.0)));
 }
-
-// The columns: header, column name.
-const std::pair<const char*, const char*> kColumns[] = {
-    {"quantity", "quantity"},
-    {"finest run", "finest"},
-    {"convergence", un::kKind},
-    {"order p", un::kObservedOrder},
-    {"extrapolated", un::kExtrapolatedValue},
-    {"U", un::kUncertainty},
-    {"band from", un::kBandLow},
-    {"band to", un::kBandHigh},
-    {"GCI fine [%]", un::kGciFine},
-    {"round-off std", "roundoff_std"},
-    {"dominant", "dominant"},
-    {"next halving [s]", next::kWallSeconds},
-    {"error it removes", next::kErrorRemoved}};
-
-// Which error bar is the larger, in words; empty when one is missing.
-std::string dominant(std::optional<double> discretisation, std::optional<double> roundoff) {
-  if (!discretisation || !roundoff) return "";
-  return *discretisation > *roundoff ? "discretisation" : "round-off";
-}
-
-}  // namespace
 
 std::string uncertainty_sentence(const json& study, const std::string& quantity, bool time_step) {
-  const auto path = fit_path(study, quantity, time_step);
+  const auto path = quantity_fit_path(study, quantity, time_step);
   if (!path) return "";
   const json& u = *find_path(study, *path + keys::fit::kUncertainty);
   const FigureStyle style = quantity_style(quantity);
@@ -95,75 +112,84 @@ std::string uncertainty_sentence(const json& study, const std::string& quantity,
     range = spacings.size() == 1 ? spacing(spacings[0])
                                  : spacing(spacings.back()) + " to " + spacing(spacings.front());
   }
-  std::string text = style.label;
   if (kind == kinds::kTooFew) {
     return fmt::format(
-        "{}: a discretisation uncertainty needs three resolutions; this study ran {} ({} {}), so "
+        "{}: a discretisation uncertainty needs three resolutions. This study ran {} ({} {}), so "
         "the figure has none. A third, finer run would give it.",
         style.label, spacings.size(), over, range);
   }
+  // One thing a sentence: the value and its error bar over the spacing, how the series
+  // behaves, the spread over the seeds, the next halving.
+  std::vector<std::string> sentences;
   const std::optional<double> finest =
       values.empty() ? std::nullopt : std::optional<double>(values.front());
   const auto U = at(un::kUncertainty);
   if (kind == kinds::kMonotone) {
-    text += fmt::format(
-        ": {} ± {} from the discretisation over {} {} (converging monotonically, observed order "
-        "{}, extrapolated {}, GCI {} %)",
-        shown(finest, 4), shown(U), over, range, format_significant(*at(un::kObservedOrder), 3),
-        shown(at(un::kExtrapolatedValue), 4),
-        format_significant(100.0 * at(un::kGciFine).value_or(NAN), 2));
+    sentences.push_back(fmt::format("{}: {} ± {} from the discretisation over {} {}.", style.label,
+                                    shown(finest, 4), shown(U), over, range));
+    sentences.push_back(fmt::format(
+        "It converges monotonically (observed order {}, extrapolated {}, GCI {} %).",
+        format_significant(*at(un::kObservedOrder), 3), shown(at(un::kExtrapolatedValue), 4),
+        format_significant(100.0 * at(un::kGciFine).value_or(NAN), 2)));
   } else if (kind == kinds::kFinestAgree || kind == kinds::kOscillatory) {
-    const std::string why =
-        kind == kinds::kOscillatory
-            ? fmt::format("it oscillates over {} {}", over, range)
-            : fmt::format("over {} {} the two finest agree exactly and the coarsest does not",
-                          over, range);
-    text += fmt::format(
-        ": {} ± {} from the discretisation: {}, so the uncertainty is half the band {} to {} (no "
-        "order, no extrapolation)",
-        shown(finest, 4), shown(U), why, shown(at(un::kBandLow), 4), shown(at(un::kBandHigh), 4));
+    sentences.push_back(fmt::format("{}: {} ± {} from the discretisation over {} {}.", style.label,
+                                    shown(finest, 4), shown(U), over, range));
+    sentences.push_back(fmt::format(
+        "{}, so the uncertainty is half the band {} to {} (no order, no extrapolation).",
+        kind == kinds::kOscillatory ? std::string("It oscillates")
+                                    : std::string("The two finest agree exactly and the coarsest "
+                                                  "does not"),
+        shown(at(un::kBandLow), 4), shown(at(un::kBandHigh), 4)));
   } else if (kind == kinds::kDivergent) {
-    text += fmt::format(
-        ": {}, and no discretisation uncertainty can be stated: over {} {} the change grows as "
-        "the resolution is refined; the three values span {} to {}, which bounds the error "
-        "from below",
-        shown(finest, 4), over, range, shown(at(un::kBandLow), 4), shown(at(un::kBandHigh), 4));
+    sentences.push_back(fmt::format(
+        "{}: {}, with no discretisation uncertainty: over {} {} the change grows as the "
+        "resolution is refined.",
+        style.label, shown(finest, 4), over, range));
+    sentences.push_back(fmt::format("The three values span {} to {}, which bounds the error from "
+                                    "below.",
+                                    shown(at(un::kBandLow), 4), shown(at(un::kBandHigh), 4)));
   } else {
-    text += fmt::format(": {}, unchanged over {} {}: no discretisation error shows there",
-                        shown(finest, 4), over, range);
+    sentences.push_back(fmt::format("{}: {}, unchanged over {} {}: no discretisation error shows "
+                                    "there.",
+                                    style.label, shown(finest, 4), over, range));
   }
-  const auto spread = roundoff_spread(study, quantity);
-  if (spread) {
-    text += fmt::format("; ± {} from round-off (the ensemble's standard deviation)", shown(spread));
+  if (const auto spread = seeds_spread(study, quantity)) {
+    std::string text = fmt::format("Over the ensemble ({}) its standard deviation is {}",
+                                   ensemble_measured_at(study), shown(spread));
     if (U && *U > *spread) {
       text += ": the discretisation dominates";
     } else if (U) {
-      text += ": the round-off spread dominates, so refining further buys nothing";
+      text += ": the spread over the seeds dominates, so refining further buys nothing";
     }
+    sentences.push_back(text + ".");
   } else {
-    text += "; the round-off spread is not measured (no ensemble)";
+    sentences.push_back("The spread over seeds is not measured (no ensemble).");
   }
-  text += ".";
   const std::string next_path = *path + keys::fit::kNextHalving + ".";
   if (const auto seconds = number_at(study, next_path + next::kWallSeconds)) {
     const auto half = number_at(study, next_path + next::kSpacing);
-    text += fmt::format(" Halving {} to {} would take about {} s on this machine (the fitted cost "
-                        "law)",
-                        over, half ? spacing(*half) : "—", format_significant(*seconds, 2));
+    std::string text = fmt::format(
+        "Halving {} to {} would take about {} s on this machine (the fitted cost law)", over,
+        half ? spacing(*half) : "—", format_significant(*seconds, 2));
     if (const auto removed = number_at(study, next_path + next::kErrorRemoved)) {
-      text += fmt::format(" and remove about {} of error", shown(removed, 2));
-    } else if (kind == kinds::kOscillatory || kind == kinds::kDivergent || kind == kinds::kFinestAgree) {
-      text += "; whether the band narrows, only that run can show";
+      text += fmt::format(" and remove about {} of error.", shown(removed, 2));
+    } else if (kind == kinds::kOscillatory || kind == kinds::kDivergent ||
+               kind == kinds::kFinestAgree) {
+      text += ". Whether the band narrows, only that run can show.";
+    } else {
+      text += ".";
     }
-    text += ".";
+    sentences.push_back(text);
   }
+  std::string text;
+  for (const auto& sentence : sentences) text += (text.empty() ? "" : " ") + capitalised(sentence);
   return text;
 }
 
 mstch::node uncertainty_table(const json& study, const std::string& source, bool time_step) {
   mstch::array rows, sentences;
   for (const auto& quantity : study.value("quantities", std::vector<std::string>())) {
-    const auto path = fit_path(study, quantity, time_step);
+    const auto path = quantity_fit_path(study, quantity, time_step);
     if (!path) continue;
     const std::string base = *path + keys::fit::kUncertainty + ".";
     const FigureStyle style = quantity_style(quantity);
@@ -191,9 +217,9 @@ mstch::node uncertainty_table(const json& study, const std::string& source, bool
     number(base + un::kBandLow, un::kBandLow, style.scale, 4);
     number(base + un::kBandHigh, un::kBandHigh, style.scale, 4);
     number(base + un::kGciFine, un::kGciFine, 100.0, 3);
-    number(roundoff_spread_key(quantity), "roundoff_std", style.scale, 3);
+    number(ensemble_std_key(quantity), "seeds_std", style.scale, 3);
     text("dominant",
-         dominant(number_at(study, base + un::kUncertainty), roundoff_spread(study, quantity)));
+         dominant(number_at(study, base + un::kUncertainty), seeds_spread(study, quantity)));
     const std::string next_base = *path + keys::fit::kNextHalving + ".";
     number(next_base + next::kWallSeconds, next::kWallSeconds, 1.0, 2);
     number(next_base + next::kErrorRemoved, next::kErrorRemoved, style.scale, 2);
@@ -220,9 +246,13 @@ mstch::node uncertainty_table(const json& study, const std::string& source, bool
           : "The discretisation uncertainty of each figure over dx, by the procedure of Celik et "
             "al. 2008 on the three finest runs (docs/method.md §27): U = GCI_fine × |value| for a "
             "monotone series (safety factor 1.25), half the band of the three for an oscillating "
-            "one, none for a divergent one; beside it the round-off spread of the ensemble, and "
-            "what one more halving would cost (t = a dx^−k fitted to these runs' wall times) and "
-            "remove (from the observed order).";
+            "one, none for a divergent one. Beside it the standard deviation over the ensemble's "
+            "seeds (docs/method.md §26)" +
+                (ensemble_measured_at(study).empty()
+                     ? std::string(", where the study has an ensemble")
+                     : " (" + ensemble_measured_at(study) + ")") +
+                ", and what one more halving would cost (t = a dx^−k fitted to these runs' wall "
+                "times) and remove (from the observed order).";
   return mstch::map{
       {"intro", intro}, {"columns", columns}, {"rows", rows}, {"sentences", sentences}};
 }

@@ -34,11 +34,11 @@ TEST(LimitEquilibriumText, StatesBothSidesAndTheirRatio) {
   const nlohmann::json s = wall_behind_failing_slope();
   EXPECT_EQ(report::critical_gravity_sentence(s),
             "Limit equilibrium: the wall's sliding factor falls to 1 at 3.4 g (not reached in the "
-            "run), its overturning factor has no critical g (at least 1 up to 200 m/s²), the "
-            "slope's factor falls to 1 at 2.05 g (t = 2.05 s).");
+            "run). The wall's overturning factor has no critical g (at least 1 up to 200 m/s²). "
+            "The slope's factor falls to 1 at 2.05 g (t = 2.05 s).");
   EXPECT_EQ(report::onsets_sentence(s),
-            "The run: the wall slid from 2.76 g (t = 2.76 s; 0.812 × its critical g), it did not "
-            "tilt past 0.1°, the slope failed at 2.16 g (t = 2.16 s; 1.05 × its critical g).");
+            "The run: the wall slid from 2.76 g (t = 2.76 s; 0.812 × its critical g). The wall did "
+            "not tilt past 0.1°. The slope failed at 2.16 g (t = 2.16 s; 1.05 × its critical g).");
 }
 
 // F_slope(2.16 g) on the curve: 1.1 + (2.16 − 2)/(2.5 − 2) × (0.95 − 1.1) = 1.052; the wall
@@ -47,10 +47,10 @@ TEST(LimitEquilibriumText, StatesBothSidesAndTheirRatio) {
 TEST(LimitEquilibriumText, PassingCheckWithTheWallSlidPastOnePercentNamesTheAssumption) {
   EXPECT_EQ(report::differing_assumption_sentence(wall_behind_failing_slope()),
             "The sliding check passes at the design 3 g, yet the simulated wall slid 800 mm "
-            "(0.2 H, H = 4 m the retained height): F_s(3 g) = 1.8 assumes the soil at rest behind "
-            "the wall; the slope failed first, at 2.16 g (t = 2.16 s, 0.6 s before the wall "
-            "slid), where the checks' curve gives F_slope(2.16 g) = 1.05; the checks' own "
-            "F_slope(3 g) = 0.9 is below 1; the soil's thrust on the simulated wall ends at "
+            "(0.2 H, H = 4 m the retained height). F_s(3 g) = 1.8 assumes the soil at rest behind "
+            "the wall. The slope failed first, at 2.16 g (t = 2.16 s, 0.6 s before the wall "
+            "slid), where the checks' curve gives F_slope(2.16 g) = 1.05. The checks' own "
+            "F_slope(3 g) = 0.9 is below 1. The soil's thrust on the simulated wall ends at "
             "300 kN/m, 2 × the E_h(3 g) = 150 kN/m that F_s uses.");
 }
 
@@ -79,8 +79,8 @@ TEST(LimitEquilibriumText, SaysSoWhenNoFigureShowsWhichAssumptionDiffers) {
   s[keys::kWall][w::kFinalThrustX] = -100e3;  // the sign says which way: the size is compared
   EXPECT_EQ(report::differing_assumption_sentence(s),
             "The sliding check passes at the design 3 g, yet the simulated wall slid 800 mm "
-            "(0.2 H, H = 4 m the retained height): F_s(3 g) = 1.8 assumes the soil at rest behind "
-            "the wall; no figure of the summary shows which of its assumptions differs "
+            "(0.2 H, H = 4 m the retained height). F_s(3 g) = 1.8 assumes the soil at rest behind "
+            "the wall. No figure of the summary shows which of its assumptions differs "
             "(F_slope(3 g) = 1.5; the simulated thrust ends at 100 kN/m, E_h(3 g) = 150 kN/m).");
 }
 
@@ -92,7 +92,7 @@ TEST(LimitEquilibriumText, NoThrustInTheChecksAgainstTheSimulatedThrust) {
   EXPECT_NE(text.find("F_s(3 g) = ∞ (no thrust) assumes the soil at rest behind the wall"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("the checks find no thrust at 3 g (the soil stands), while the soil's "
+  EXPECT_NE(text.find("The checks find no thrust at 3 g (the soil stands), while the soil's "
                       "thrust on the simulated wall ends at 300 kN/m"),
             std::string::npos)
       << text;
@@ -106,8 +106,8 @@ TEST(LimitEquilibriumText, OverturnedWallWithAPassingOverturningCheckNamesTheAss
       {o::kTime, 2.5}, {o::kGravity, 25.0}, {o::kGravityG, 2.5}};
   const std::string text = report::differing_assumption_sentence(s);
   EXPECT_EQ(text.rfind("The overturning check passes at the design 3 g, yet the simulated wall "
-                       "overturned at t = 2.9 s: F_t(3 g) = 16 assumes the soil at rest behind "
-                       "the wall; the slope failed first, at 2.16 g (t = 2.16 s, 0.34 s before "
+                       "overturned at t = 2.9 s. F_t(3 g) = 16 assumes the soil at rest behind "
+                       "the wall. The slope failed first, at 2.16 g (t = 2.16 s, 0.34 s before "
                        "the wall tilted)",
                        0),
             0u)

@@ -49,7 +49,7 @@ TEST(StudyReport, EveryRunShowsTheStudysAccuracyAndCost) {
     EXPECT_NE(html.find("src=\"../../../plots/quantity_vs_dx.png\""), std::string::npos) << dx;
     EXPECT_NE(html.find("from the discretisation over dx 100 mm to 25 mm"), std::string::npos)
         << dx;
-    EXPECT_NE(html.find("the round-off spread is not measured (no ensemble)"), std::string::npos)
+    EXPECT_NE(html.find("The spread over seeds is not measured (no ensemble)."), std::string::npos)
         << dx;
     int uncertainty_numbers = 0;
     for (const auto& c : testing::report_cells(html)) {
@@ -76,7 +76,7 @@ TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
   const auto manifest = nlohmann::json::parse(testing::read_text(study / contract::kStudyManifest));
   for (const fs::path& run : {seed_1, study / contract::kEnsembleFolder / "seed_2", finest}) {
     const std::string html = testing::read_text(run / contract::kReport);
-    ASSERT_NE(html.find("<h3 id=\"ensemble\">Ensemble: spread from round-off</h3>"),
+    ASSERT_NE(html.find("<h3 id=\"ensemble\">Ensemble: the spread over seeds</h3>"),
               std::string::npos)
         << run;
     ASSERT_NE(html.find("<table class=\"numbers ensemble\">"), std::string::npos) << run;
@@ -116,9 +116,11 @@ TEST(StudyReport, EveryRunShowsTheEnsemblesSpread) {
   const std::string seed_html = testing::read_text(seed_1 / contract::kReport);
   EXPECT_NE(seed_html.find("The study holds a refinement study of 3 runs"), std::string::npos);
   EXPECT_EQ(seed_html.find("(this run)"), std::string::npos);
-  // Both error bars in one sentence, and in the outcome's headline of the finest run.
+  // Both error bars side by side, the spread's with the dx and amplitude it was measured at, and
+  // in the outcome's headline of the finest run.
   const std::string finest_html = testing::read_text(finest / contract::kReport);
-  EXPECT_NE(finest_html.find("from round-off (the ensemble&#39;s standard deviation)"),
+  EXPECT_NE(finest_html.find("Over the ensemble (2 seeds at dx = 100 mm, each soil lattice moved "
+                             "by up to 1e-09 dx) its standard deviation is "),
             std::string::npos);
   EXPECT_NE(finest_html.find("Its study: Wall displacement: "), std::string::npos);
 }

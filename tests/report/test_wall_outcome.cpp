@@ -56,19 +56,19 @@ TEST(WallOutcome, OverturnedAndAtRestSaysWhenAndHowItLies) {
   nlohmann::json s = overturned_wall();
   s[keys::kWall][w::kRestTime] = 1.25;
   EXPECT_EQ(report::outcome_sentence(s, "1 g"),
-            "With 1 g, the wall overturned at t = 0.43 s and came to rest lying on its face at "
-            "t = 1.25 s; it ends 310 mm from where it stood, tilted 90.5°.");
+            "With 1 g, the wall overturned at t = 0.43 s. It came to rest lying on its face at "
+            "t = 1.25 s. It ends 310 mm from where it stood, tilted 90.5°.");
   // Lying on its back instead: the final state's name, not a fixed one.
   s[keys::kWall][w::kFinalContactState] = change(0.6, WallContactState::LyingOnBack);
-  EXPECT_NE(report::outcome_sentence(s, "1 g").find("came to rest lying on its back at t = 1.25 s"),
+  EXPECT_NE(report::outcome_sentence(s, "1 g").find("It came to rest lying on its back at t = 1.25 s."),
             std::string::npos);
 }
 
 TEST(WallOutcome, OverturnedAndStillMovingSaysItHadNotComeToRest) {
   const std::string text = report::outcome_sentence(overturned_wall(), "1 g");
   EXPECT_EQ(text,
-            "With 1 g, the wall overturned at t = 0.43 s and was still moving at the end of the "
-            "run (lying on its face); it ends 310 mm from where it stood, tilted 90.5°.");
+            "With 1 g, the wall overturned at t = 0.43 s. It was still moving at the end of the "
+            "run (lying on its face). It ends 310 mm from where it stood, tilted 90.5°.");
   EXPECT_EQ(text.find("came to rest"), std::string::npos);
 }
 
@@ -77,16 +77,16 @@ TEST(WallOutcome, AtRestOnAnotherCornerNamesTheStateWithoutLying) {
   s[keys::kWall][w::kRestTime] = 2.0;
   s[keys::kWall][w::kFinalContactState] = change(1.0, WallContactState::OtherContact);
   EXPECT_NE(report::outcome_sentence(s, "1 g").find(
-                "came to rest at t = 2 s (on another edge or corner)"),
+                "It came to rest at t = 2 s (on another edge or corner)."),
             std::string::npos);
 }
 
-// The sentence of a wall that did not overturn, as the report wrote it before the contact
-// keys: a contact history does not change it; a rest time adds when it came to rest (the
-// 5 mm/s criterion, run/wall_contact_history.hpp).
+// The sentences of a wall that did not overturn, each about one thing: a contact history does
+// not change them; a rest time adds when it came to rest (the 5 mm/s criterion,
+// run/wall_contact_history.hpp) and its speed at the end another.
 TEST(WallOutcome, NotOverturnedKeepsTheSlidAndTiltedSentence) {
   const std::string expected =
-      "With 1 g, the wall slid 12 mm and tilted 3°; it ends 11 mm from where it stood, tilted "
+      "With 1 g, the wall slid 12 mm and tilted 3°. It ends 11 mm from where it stood, tilted "
       "2.5°.";
   EXPECT_EQ(report::outcome_sentence(sliding_wall(), "1 g"), expected);
   nlohmann::json s = sliding_wall();
@@ -99,7 +99,7 @@ TEST(WallOutcome, NotOverturnedKeepsTheSlidAndTiltedSentence) {
   s[keys::kWall][w::kFinalVelocityX] = -2e-4;
   EXPECT_EQ(report::outcome_sentence(s, "1 g"),
             expected + " It is at rest (every point slower than 5 mm/s) from t = 1 s, 0.5 s after "
-                       "g reached its largest value; its speed at the end is 0.2 mm/s.");
+                       "g reached its largest value. Its speed at the end is 0.2 mm/s.");
 }
 
 // The whole report of a folder holding only the made-up summary and a scene: the wall section
