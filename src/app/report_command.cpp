@@ -11,6 +11,7 @@
 #include "report/case_report.hpp"
 #include "report/figures_module.hpp"
 #include "report/json_path.hpp"
+#include "report/study_report.hpp"
 
 namespace sphwall {
 
@@ -25,7 +26,8 @@ bool has_figures(const fs::path& run_folder) {
 
 }  // namespace
 
-int case_report_command(const fs::path& run_folder, bool quiet) {
+int case_report_command(const fs::path& run_folder, bool quiet,
+                        const std::optional<report::ParentLink>& parent) {
   if (!has_figures(run_folder)) {
     render::RenderOptions figures;
     figures.output = run_folder;
@@ -33,7 +35,7 @@ int case_report_command(const fs::path& run_folder, bool quiet) {
     if (rendered != kOk) return rendered;
   }
   try {
-    const fs::path html = report::write_case_report(run_folder);
+    const fs::path html = report::write_case_report(run_folder, parent);
     if (!quiet) fmt::print("report: {}\n", html.string());
     return kOk;
   } catch (const std::runtime_error& e) {
@@ -45,7 +47,8 @@ int case_report_command(const fs::path& run_folder, bool quiet) {
 namespace {
 
 // A study folder: the report of every run, each with the study's accuracy and cost and its
-// ensemble's spread; the path printed is the finest run's of the study's own settings.
+// ensemble's spread and a link to the study's own report, written last; the path printed is
+// the finest run's of the study's own settings, then the study's.
 int study_report_command(const fs::path& folder) {
   nlohmann::json study;
   try {
@@ -54,13 +57,20 @@ int study_report_command(const fs::path& folder) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;
   }
+  // The link from a run's report to the study's: STUDY/report.html relative to the run.
+  const std::string scene_name = fs::path(study.value("scene", std::string())).stem().string();
+  const auto parent = [&](const fs::path& run_folder) {
+    return report::ParentLink{
+        (fs::relative(folder, run_folder) / contract::kReport).generic_string(),
+        "Study: " + scene_name};
+  };
   fs::path finest;
   double finest_dx = 0.0;
   for (const auto& variant : study.value("variants", nlohmann::json::array())) {
     for (const auto& run : variant.value("runs", nlohmann::json::array())) {
       const fs::path run_folder = folder / run.value("run_folder", std::string());
       if (!fs::exists(run_folder / contract::kSummary)) continue;
-      const int code = case_report_command(run_folder, true);
+      const int code = case_report_command(run_folder, true, parent(run_folder));
       if (code != kOk) return code;
       // The smallest dx of the scene's own settings, whatever order --refine listed them in.
       const double dx = run.value("dx", 0.0);
@@ -79,7 +89,7 @@ int study_report_command(const fs::path& folder) {
     const fs::path run_folder =
         folder / run.value(contract::study::ensemble::run::kFolder, std::string());
     if (!fs::exists(run_folder / contract::kSummary)) continue;
-    const int code = case_report_command(run_folder, true);
+    const int code = case_report_command(run_folder, true, parent(run_folder));
     if (code != kOk) return code;
     if (finest.empty()) finest = run_folder;
   }
@@ -88,7 +98,15 @@ int study_report_command(const fs::path& folder) {
                (folder / contract::kStudyManifest).string());
     return kBadInput;
   }
+  fs::path study_html;
+  try {
+    study_html = report::write_study_report(folder);
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  }
   fmt::print("report: {}\n", (finest / contract::kReport).string());
+  fmt::print("study report: {}\n", study_html.string());
   return kOk;
 }
 

@@ -22,6 +22,7 @@
 #include "report/shaking_section.hpp"
 #include "report/study_section.hpp"
 #include "report/templates.hpp"
+#include "report/verdict_section.hpp"
 #include "version.hpp"
 
 namespace sphwall::report {
@@ -121,6 +122,7 @@ fs::path write_case_report(const fs::path& run_folder, const std::optional<Paren
       {"scene", text_at(summary, keys::kScene)},
       {"status", status},
       {"status_class", std::string(status == keys::status::kCompleted ? "ok" : "failed")},
+      {"verdict", verdict_section(summary, run_folder)},
       {"outcome", with_study(outcome_sentence(summary, gravity_text(resolved)), run_folder)},
       {"failure", text_at(summary, keys::kFailure)},
       {"plots", figure_plots(run_folder)},

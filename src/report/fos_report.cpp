@@ -16,6 +16,7 @@
 #include "render/input_error.hpp"
 #include "report/case_report.hpp"
 #include "report/figures_module.hpp"
+#include "report/headline_table.hpp"
 #include "report/json_path.hpp"
 #include "report/number_cell.hpp"
 #include "report/soil_strength_text.hpp"
@@ -268,6 +269,41 @@ std::string status_class(const std::string& status) {
   return status == fos::status::kFound ? "ok" : "failed";
 }
 
+// The search's first table: the factor found and its bracket, the same search at a coarser dx,
+// and the limit-equilibrium factors of the scene beside it; every number fos.json's, a row only
+// where it has one.
+mstch::node headline_table(const json& manifest) {
+  HeadlineTable t({{"figure", "figure"}, {"value", "value"}, {"verdict", "verdict"}});
+  const auto row = [&](const std::string& label, const std::string& key) {
+    const json* node = find_path(manifest, key);
+    if (node == nullptr || !node->is_number()) return false;
+    t.add_row(label);
+    t.number("value", node->get<double>(), {contract::kFosManifest, key}, 1.0, kFactorDigits);
+    return true;
+  };
+  const std::string status = manifest.value(fos::kStatus, std::string("unknown"));
+  if (row("factor of safety F (the bracket's middle)", fos::kFos)) {
+    t.text("verdict", status, status == fos::status::kFound ? "verdict pass" : "verdict fail");
+  }
+  row("largest F that stood", summary::path(fos::kBracket, fos::bracket::kStanding));
+  row("smallest F above it that failed", summary::path(fos::kBracket, fos::bracket::kFailing));
+  row("the bracket's width", summary::path(fos::kBracket, fos::bracket::kWidth));
+  row("the trials' dx [m]", fos::kDx);
+  const std::string coarser = std::string(fos::kCoarser) + ".";
+  if (row("F of the same search at a coarser dx", coarser + fos::coarser::kFos)) {
+    t.text("verdict", text_at(manifest, coarser + fos::coarser::kStatus));
+  }
+  row("its dx [m]", coarser + fos::coarser::kDx);
+  const std::string le = std::string(fos::kLimitEquilibrium) + ".";
+  if (row("slope F_slope by limit equilibrium", le + fos::limit::kSlopeFactor)) {
+    const double f = number_at(manifest, le + fos::limit::kSlopeFactor).value_or(0.0);
+    t.text("verdict", f >= 1.0 ? "stands" : "fails", f >= 1.0 ? "verdict pass" : "verdict fail");
+  }
+  row("sliding F_s by limit equilibrium", le + fos::limit::kSlidingFactor);
+  row("overturning F_t by limit equilibrium", le + fos::limit::kOverturningFactor);
+  return t.context();
+}
+
 }  // namespace
 
 fs::path write_fos_report(const fs::path& folder) {
@@ -413,6 +449,7 @@ fs::path write_fos_report(const fs::path& folder) {
       {"round_count", std::to_string(rounds)},
       {"status", status},
       {"status_class", status_class(status)},
+      {"headline", headline_table(manifest)},
       {"conclusion", manifest.value(fos::kConclusion, std::string())},
       {"non_monotonic", manifest[fos::kNonMonotonicText].is_string()
                             ? mstch::node(manifest[fos::kNonMonotonicText].get<std::string>())

@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "model/scene_parameters.hpp"
 #include "report/case_report.hpp"
+#include "report/headline_table.hpp"
 #include "report/json_path.hpp"
 #include "report/number_cell.hpp"
 #include "report/sweep_plots.hpp"
@@ -57,6 +58,69 @@ std::string axis_label(const nlohmann::json& dimension, const ParameterTable& pa
   const std::string label = dimension.value("label", key);
   const ParamSpec* spec = params.find(key);
   return spec && spec->unit != "-" ? label + " [" + spec->unit + "]" : label;
+}
+
+// The sweep's first table: each variant's headline figures (its final displacement and tilt,
+// when it came to rest, its design checks' factors and verdict, the paper's figure and the
+// ratio), every number traced to the variant's summary.json; a column only where some variant
+// has it.
+mstch::node headline_table(const std::vector<SweepRun>& runs) {
+  namespace design = keys::design;
+  namespace paper = keys::paper;
+  const std::string wall = keys::kWall, checks = keys::kDesignChecks;
+  const std::string published = keys::kPaperComparison;
+  HeadlineTable t({{"variant", "variant"},
+                   {"status", "status"},
+                   {keys::path(wall, keys::wall::kFinalDisplacementX), "final u_x [mm]"},
+                   {keys::path(wall, keys::wall::kFinalTilt), "final tilt [°]"},
+                   {keys::path(wall, keys::wall::kRestTime), "at rest from [s]"},
+                   {keys::path(checks, design::kSlidingFactor), "F_s"},
+                   {keys::path(checks, design::kOverturningFactor), "F_t"},
+                   {"checks", "checks"},
+                   {keys::path(published, paper::kPaperDisplacementMm), "published u_x [mm]"},
+                   {keys::path(published, paper::kDisplacementRatio), "u_x / published"}});
+  for (const SweepRun& run : runs) {
+    const bool ran = !run.summary.is_null();
+    t.add_row(run.name, ran ? run.name + "/" + contract::kReport : std::string());
+    const std::string status = ran ? text_at(run.summary, keys::kStatus, "unknown") : "not run";
+    t.text("status", status, status == keys::status::kCompleted ? "status ok" : "status failed");
+    if (!ran) continue;
+    const std::string source = run.name + "/" + contract::kSummary;
+    const auto number = [&](const std::string& key, double scale, int digits) {
+      if (const auto v = number_at(run.summary, key)) t.number(key, *v, {source, key}, scale, digits);
+    };
+    number(keys::path(wall, keys::wall::kFinalDisplacementX), 1e3, 4);
+    number(keys::path(wall, keys::wall::kFinalTilt), 1.0, 3);
+    number(keys::path(wall, keys::wall::kRestTime), 1.0, 3);
+    for (const char* factor : {design::kSlidingFactor, design::kOverturningFactor}) {
+      const std::string key = keys::path(checks, factor);
+      if (number_at(run.summary, key)) {
+        number(key, 1.0, 3);
+      } else if (text_at(run.summary, key) == "inf") {
+        t.text(key, "∞");
+      }
+    }
+    // The verdict of the two checks by their pass flags.
+    std::vector<std::string> failing;
+    bool judged = false;
+    for (const auto& [pass, name] : {std::pair{design::kSlidingPass, "sliding"},
+                                     std::pair{design::kOverturningPass, "overturning"}}) {
+      const nlohmann::json* flag = find_path(run.summary, keys::path(checks, pass));
+      if (flag == nullptr || !flag->is_boolean()) continue;
+      judged = true;
+      if (!flag->get<bool>()) failing.push_back(name);
+    }
+    if (judged) {
+      t.text("checks",
+             failing.empty() ? "pass"
+                             : (failing.size() == 2 ? "sliding and overturning" : failing[0]) +
+                                   " fail" + (failing.size() == 2 ? "" : "s"),
+             failing.empty() ? "verdict pass" : "verdict fail");
+    }
+    number(keys::path(published, paper::kPaperDisplacementMm), 1.0, 3);
+    number(keys::path(published, paper::kDisplacementRatio), 1.0, 3);
+  }
+  return t.context();
 }
 
 std::string sweep_outcome(const std::vector<SweepRun>& runs) {
@@ -192,6 +256,7 @@ fs::path write_sweep_report(const fs::path& folder) {
       {"combine", manifest.value("combine", std::string("product"))},
       {"variant_count", std::to_string(runs.size())},
       {"dimensions", dimension_list},
+      {"headline", headline_table(runs)},
       {"outcome", sweep_outcome(runs)},
       {"plots", plot_list},
       {"columns", columns},

@@ -15,6 +15,7 @@ add_executable(report_tests
   test_wall_outcome.cpp
   test_study_report.cpp
   test_shaking_report.cpp
+  test_verdict_table.cpp
   ../studies/test_sweep.cpp
   ../studies/test_fos_command.cpp
 )

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -202,10 +203,32 @@ TEST(FosReport, AFakeSearchsReportShowsTheFactorItsTrialsAndTheirFilesNumbers) {
   const auto r = run_sphwall("report " + dir.string());
   ASSERT_EQ(r.exit_code, contract::kOk) << r.output;
   const std::string html = testing::read_text(dir / contract::kReport);
-  // The first paragraph holds the factor and its bracket.
+  // The first table, under the title, holds the factor and its bracket from fos.json; the
+  // first paragraph states them in words.
   const auto outcome = html.find("<p class=\"outcome\">The factor of safety is F = ");
   ASSERT_NE(outcome, std::string::npos) << html;
-  EXPECT_LT(outcome, html.find("<table")) << "the factor comes before every table";
+  const auto first_table = html.find("<table");
+  ASSERT_NE(first_table, std::string::npos);
+  EXPECT_LT(html.find("</header>"), first_table);
+  EXPECT_LT(first_table, outcome) << "the headline table comes before the sentences";
+  const auto headline = testing::report_cells(
+      html.substr(first_table, html.find("</table>", first_table) - first_table));
+  std::set<std::string> keys_shown;
+  for (const auto& c : headline) {
+    if (c.css_class == "num") {
+      EXPECT_EQ(c.source, contract::kFosManifest) << c.key;
+      keys_shown.insert(c.key);
+    }
+  }
+  for (const std::string& key : {std::string(fos::kFos), std::string("bracket.standing"),
+                                std::string("bracket.failing"), std::string("bracket.width"),
+                                std::string("limit_equilibrium.slope_factor")}) {
+    EXPECT_TRUE(keys_shown.count(key)) << key;
+  }
+  // The factor's verdict: the search's status.
+  bool found = false;
+  for (const auto& c : headline) found = found || (c.css_class == "text verdict pass" && c.text == "found");
+  EXPECT_TRUE(found);
   EXPECT_NE(html.find("src=\"plots/fos_curve.png\""), std::string::npos);
   // The checks' strength: the run's soil's, beside the scene's.
   EXPECT_NE(html.find("before reduction): φ = 28.71°, c = 9.487 kPa"), std::string::npos);

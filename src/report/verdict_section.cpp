@@ -1,0 +1,313 @@
+#include "report/verdict_section.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contract/run_folder.hpp"
+#include "contract/study_manifest_keys.hpp"
+#include "report/figure_style.hpp"
+#include "report/headline_table.hpp"
+#include "report/json_path.hpp"
+#include "report/limit_equilibrium_text.hpp"
+#include "report/number_cell.hpp"
+#include "report/study_section.hpp"
+#include "report/summary_rows.hpp"
+#include "report/uncertainty_section.hpp"
+#include "run/wall_contact_history.hpp"
+
+namespace sphwall::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+namespace keys = contract::summary;
+namespace design = keys::design;
+namespace un = contract::study::uncertainty;
+
+// The columns: each row's label, its value and unit, the study's error bars of a figure, a
+// check's limit, and the verdict in words.
+HeadlineTable verdict_table() {
+  return HeadlineTable({{"figure", "figure"},
+                        {"value", "value"},
+                        {"unit", "unit"},
+                        {"uncertainty", "± U over dx"},
+                        {"band_low", "band over dx: from"},
+                        {"band_high", "to"},
+                        {"seeds_std", "std over seeds"},
+                        {"limit", "limit"},
+                        {"verdict", "verdict"}});
+}
+
+// The study a run belongs to: study.json and its path relative to the run's report.
+struct Study {
+  json manifest;
+  std::string source;
+};
+
+std::optional<Study> study_of_run(const fs::path& run_folder) {
+  const fs::path study = study_of(run_folder);
+  if (study.empty()) return std::nullopt;
+  const fs::path own = fs::absolute(run_folder).lexically_normal();
+  return Study{read_json_file((study / contract::kStudyManifest).string()),
+               fs::relative(study, own).generic_string() + "/" + contract::kStudyManifest};
+}
+
+std::string at(const std::string& object, const std::string& key) {
+  return keys::path(object, key);
+}
+
+void unit(HeadlineTable& t, const std::string& text) { t.text("unit", text, "unit"); }
+
+// A row of the summary's number at `key`, when it has one; returns whether it had.
+bool figure_row(HeadlineTable& t, const json& s, const std::string& label, const std::string& key,
+                const std::string& unit_text, double scale = 1.0, int digits = 4) {
+  const auto v = number_at(s, key);
+  if (!v) return false;
+  t.add_row(label);
+  t.number("value", *v, summary_key(key), scale, digits);
+  unit(t, unit_text);
+  return true;
+}
+
+// The value cell of a factor: the number, or ∞ for the summary's "inf" (no thrust).
+void factor_value_cell(HeadlineTable& t, const json& s, const std::string& key) {
+  if (const auto v = number_at(s, key)) {
+    t.number("value", *v, summary_key(key), 1.0, 3);
+  } else {
+    t.text("value", "∞ (no thrust)");
+  }
+}
+
+void verdict(HeadlineTable& t, bool good, const std::string& yes, const std::string& no) {
+  t.text("verdict", good ? yes : no, good ? "verdict pass" : "verdict fail");
+}
+
+// The study's error bars of `quantity` in the current row: U (or why none), the band of the
+// three finest runs over dx, the standard deviation over the ensemble's seeds. Returns the
+// spacings of the band, finest first (empty when the study has no fit of it).
+std::vector<double> study_cells(HeadlineTable& t, const Study& study, const std::string& quantity) {
+  const double scale = quantity_style(quantity).scale;
+  std::vector<double> spacings;
+  if (const auto fit = quantity_fit_path(study.manifest, quantity, false)) {
+    const std::string u = *fit + contract::study::fit::kUncertainty + ".";
+    const auto cell = [&](const char* key, const char* column, int digits) {
+      const auto v = number_at(study.manifest, u + key);
+      if (v) t.number(column, *v, {study.source, u + key}, scale, digits);
+      return v.has_value();
+    };
+    const std::string kind = text_at(study.manifest, u + un::kKind);
+    if (!cell(un::kUncertainty, "uncertainty", 3)) {
+      t.text("uncertainty", kind == un::kind::kTooFew ? "none: needs three runs" : "none: " + kind);
+    }
+    cell(un::kBandLow, "band_low", 4);
+    cell(un::kBandHigh, "band_high", 4);
+    if (const json* h = find_path(study.manifest, u + un::kSpacings); h && h->is_array()) {
+      spacings = h->get<std::vector<double>>();
+    }
+  }
+  const std::string spread = ensemble_std_key(quantity);
+  if (const auto v = number_at(study.manifest, spread)) {
+    t.number("seeds_std", *v, {study.source, spread}, scale, 3);
+  }
+  return spacings;
+}
+
+// The wall's final displacement and tilt with the study's error bars, when it overturned and
+// whether it came to rest. Returns the spacings the study's band is over.
+std::vector<double> wall_rows(HeadlineTable& t, const json& s, const std::optional<Study>& study) {
+  namespace w = keys::wall;
+  std::vector<double> spacings;
+  if (find_path(s, keys::kWall) == nullptr) return spacings;
+  const auto max_x = number_at(s, at(keys::kWall, w::kMaxAbsDisplacementX));
+  const auto max_tilt = number_at(s, at(keys::kWall, w::kMaxAbsTilt));
+  if (figure_row(t, s, "final wall displacement u_x", at(keys::kWall, w::kFinalDisplacementX),
+                 "mm", 1e3)) {
+    if (study) spacings = study_cells(t, *study, std::string("wall_") + w::kFinalDisplacementX);
+    if (max_x) {
+      const bool slid = contract::wall_slid(*max_x);
+      t.text("verdict", fmt::format("{} {} mm)", slid ? "slid (more than" : "stayed (under",
+                                    format_significant(1e3 * contract::kSlidDisplacementM, 3)));
+    }
+  }
+  if (figure_row(t, s, "final wall tilt (+ leaning forward)", at(keys::kWall, w::kFinalTilt), "°",
+                 1.0, 3)) {
+    if (study) study_cells(t, *study, std::string("wall_") + w::kFinalTilt);
+    if (max_tilt) {
+      const bool tilted = contract::wall_tilted(*max_tilt);
+      t.text("verdict", fmt::format("{} {}°)", tilted ? "tilted (more than" : "stayed (under",
+                                    format_significant(contract::kTiltedDeg, 3)));
+    }
+  }
+  if (figure_row(t, s, fmt::format("overturned (tilt past {}°) at", contract::kOverturnedDeg),
+                 at(keys::kWall, w::kOverturnedTime), "s", 1.0, 3)) {
+    t.text("verdict", "overturned", "verdict fail");
+  }
+  if (figure_row(t, s,
+                 fmt::format("at rest (every point slower than {} mm/s) from",
+                             format_significant(1e3 * kRestSpeedMPerS, 3)),
+                 at(keys::kWall, w::kRestTime), "s", 1.0, 3)) {
+    t.text("verdict", "at rest", "verdict pass");
+  } else if (figure_row(t, s, "horizontal velocity at the end",
+                        at(keys::kWall, w::kFinalVelocityX), "mm/s", 1e3, 3)) {
+    t.text("verdict", "still moving", "verdict fail");
+  }
+  return spacings;
+}
+
+// A factor against its minimum, marked by the summary's pass flag.
+void check_row(HeadlineTable& t, const json& s, const std::string& label, const char* factor,
+               const char* minimum, const char* pass) {
+  const std::string key = at(keys::kDesignChecks, factor);
+  if (find_path(s, key) == nullptr) return;
+  t.add_row(label);
+  factor_value_cell(t, s, key);
+  unit(t, "-");
+  if (const auto m = number_at(s, at(keys::kDesignChecks, minimum))) {
+    t.number("limit", *m, summary_key(at(keys::kDesignChecks, minimum)), 1.0, 3);
+  }
+  const json* flag = find_path(s, at(keys::kDesignChecks, pass));
+  if (flag != nullptr && flag->is_boolean()) verdict(t, flag->get<bool>(), "pass", "fail");
+}
+
+// A factor whose limit is 1 (the slope's, the at-rest ones): `stands` at or above it.
+void unit_limit_row(HeadlineTable& t, const json& s, const std::string& label,
+                    const std::string& key, const std::string& below, const std::string& stands,
+                    const std::string& fails) {
+  const json* node = find_path(s, key);
+  if (node == nullptr || !(node->is_number() || (node->is_string() && *node == "inf"))) return;
+  t.add_row(label);
+  factor_value_cell(t, s, key);
+  unit(t, "-");
+  t.text("limit", below);
+  verdict(t, !node->is_number() || node->get<double>() >= 1.0, stands, fails);
+}
+
+// Each design check at the design g: sliding, overturning, the middle third, the slope, and
+// the wall's factors under the at-rest thrusts.
+bool design_rows(HeadlineTable& t, const json& s) {
+  const json* d = find_path(s, keys::kDesignChecks);
+  if (d == nullptr || !d->is_object() || text_at(*d, design::kStatus) == design::status::kNotComputed)
+    return false;
+  const std::string g = design_gravity_text(*d);
+  check_row(t, s, "sliding F_s at " + g, design::kSlidingFactor, design::kSlidingMinimum,
+            design::kSlidingPass);
+  check_row(t, s, "overturning F_t at " + g, design::kOverturningFactor,
+            design::kOverturningMinimum, design::kOverturningPass);
+  const std::string e = at(keys::kDesignChecks, design::kBaseEccentricity);
+  if (figure_row(t, s, "base eccentricity e at " + g + " (middle third: |e| ≤ b/6)", e, "m", 1.0,
+                 3)) {
+    const std::string limit = at(keys::kDesignChecks, design::kMiddleThirdLimit);
+    if (const auto b6 = number_at(s, limit)) t.number("limit", *b6, summary_key(limit), 1.0, 3);
+    const json* flag = find_path(s, at(keys::kDesignChecks, design::kMiddleThirdPass));
+    if (flag != nullptr && flag->is_boolean()) verdict(t, flag->get<bool>(), "pass", "fail");
+  }
+  unit_limit_row(t, s, "slope F_slope at " + g, at(keys::kDesignChecks, design::kSlopeFactor),
+                 "fails below 1", "stands", "fails");
+  unit_limit_row(t, s, "sliding F_s under the at-rest thrust (K0)",
+                 at(keys::kDesignChecks, design::kAtRestSlidingFactor), "moves below 1",
+                 "stands at rest", "moves");
+  unit_limit_row(t, s, "overturning F_t under the at-rest thrust (K0)",
+                 at(keys::kDesignChecks, design::kAtRestOverturningFactor), "moves below 1",
+                 "stands at rest", "moves");
+  namespace el = design::elastic;
+  const std::string elastic = keys::path(at(keys::kDesignChecks, design::kElasticAtRest),
+                                         el::kFrictional);
+  unit_limit_row(t, s, "sliding F_s under the elastic ground's at-rest thrust",
+                 keys::path(elastic, el::kSliding), "moves below 1", "stands at rest", "moves");
+  unit_limit_row(t, s, "overturning F_t under the elastic ground's at-rest thrust",
+                 keys::path(elastic, el::kOverturning), "moves below 1", "stands at rest",
+                 "moves");
+  return true;
+}
+
+// The seismic checks where the scene shakes, beside the run's displacement while it shook.
+void seismic_rows(HeadlineTable& t, const json& s) {
+  namespace sk = keys::seismic;
+  if (find_path(s, keys::kSeismic) == nullptr) return;
+  const auto key = [](const char* name) { return at(keys::kSeismic, name); };
+  figure_row(t, s, "k_h of the motion", key(sk::kHorizontalCoefficient), "-", 1.0, 3);
+  figure_row(t, s, "K_AE of the trial wedge", key(sk::kThrustCoefficient), "-", 1.0, 4);
+  if (figure_row(t, s, "sliding F_s under k_h", key(sk::kSlidingFactor), "-", 1.0, 3)) {
+    t.text("limit", "slides below 1");
+    verdict(t, *number_at(s, key(sk::kSlidingFactor)) >= 1.0, "holds", "slides");
+  }
+  if (figure_row(t, s, "yield coefficient k_y (F_s = 1)", key(sk::kYieldCoefficient), "-", 1.0,
+                 3)) {
+    if (const auto kh = number_at(s, key(sk::kHorizontalCoefficient))) {
+      verdict(t, *kh <= *number_at(s, key(sk::kYieldCoefficient)), "k_h does not reach it",
+              "k_h exceeds it");
+    }
+  }
+  figure_row(t, s, "Newmark's block with k_y", key(sk::kNewmark), "mm", 1e3, 3);
+  figure_row(t, s, "the run's displacement from the motion's start", key(sk::kRunDisplacement),
+             "mm", 1e3, 3);
+  figure_row(t, s, "the run's / Newmark's", key(sk::kRunOverNewmark), "-", 1.0, 3);
+}
+
+// The paper's figures and the run's ratio to them (within the agreement factor or beyond).
+void paper_rows(HeadlineTable& t, const json& s) {
+  namespace paper = keys::paper;
+  const auto p = [](const char* name) { return at(keys::kPaperComparison, name); };
+  const auto ratio_row = [&](const std::string& label, const char* name) {
+    if (!figure_row(t, s, label, p(name), "-", 1.0, 3)) return;
+    const double r = *number_at(s, p(name));
+    const bool within =
+        r > 0.0 && r <= contract::kPaperAgreementFactor && r >= 1.0 / contract::kPaperAgreementFactor;
+    t.text("verdict", fmt::format("{} a factor {}", within ? "within" : "beyond",
+                                  format_significant(contract::kPaperAgreementFactor, 3)));
+  };
+  figure_row(t, s, "published final displacement", p(paper::kPaperDisplacementMm), "mm", 1.0, 3);
+  ratio_row("final displacement / published", paper::kDisplacementRatio);
+  figure_row(t, s, "published tilt", p(paper::kPaperTiltDeg), "°", 1.0, 3);
+  ratio_row("largest tilt / published", paper::kTiltRatio);
+}
+
+std::string millimetres(double metres) { return format_significant(metres * 1e3, 4) + " mm"; }
+
+}  // namespace
+
+mstch::node verdict_section(const json& summary, const fs::path& run_folder) {
+  const std::optional<Study> study = study_of_run(run_folder);
+  HeadlineTable table = verdict_table();
+  const std::vector<double> spacings = wall_rows(table, summary, study);
+  const bool checks = design_rows(table, summary);
+  seismic_rows(table, summary);
+  paper_rows(table, summary);
+  if (table.empty()) return false;
+
+  // Where the error bars were measured, and what the checks and the paper are.
+  mstch::array notes;
+  const auto note = [&](const std::string& text) { notes.push_back(mstch::map{{"text", text}}); };
+  if (study && !spacings.empty()) {
+    std::string text = fmt::format(
+        "U and the band over dx are those of the study's three finest runs, dx {} to {} (Celik "
+        "et al. 2008, docs/method.md §27): none where the series diverges, whose band then "
+        "bounds the error from below.",
+        millimetres(spacings.front()), millimetres(spacings.back()));
+    if (const auto dx = number_at(summary, keys::kDx);
+        dx && std::abs(*dx - spacings.front()) > 1e-9 * spacings.front()) {
+      text += fmt::format(" This run is at dx = {}.", millimetres(*dx));
+    }
+    note(text);
+  }
+  if (study) {
+    if (const std::string where = ensemble_measured_at(study->manifest); !where.empty()) {
+      note("The std over seeds is measured over " + where + " (docs/method.md §26).");
+    }
+  }
+  if (checks) {
+    note("The checks are those of limit equilibrium on the scene as built (section Limit "
+         "equilibrium below), at the design g, the schedule's largest.");
+  }
+  const std::string source =
+      text_at(summary, at(keys::kPaperComparison, keys::paper::kSource));
+  if (!source.empty()) note("Published: " + source + ".");
+  return mstch::map{{"table", table.context()}, {"notes", notes}};
+}
+
+}  // namespace sphwall::report
