@@ -195,9 +195,9 @@ fs::path write_study_report(const fs::path& folder) {
   }
   if (!refine.empty()) {
     notes.push_back(mstch::map{
-        {"text", "U and the band over dx are those of the three finest runs (Celik et al. 2008, "
-                 "docs/method.md §27): none where the series diverges, whose band then bounds "
-                 "the error from below."}});
+        {"text", std::string("U and the band over dx are those of the three finest runs (Celik "
+                             "et al. 2008, docs/method.md §27): none where the series diverges, "
+                             "whose band then bounds the error from below.")}});
   }
   const mstch::array plots = figures(study, folder);
   mstch::map page{

@@ -176,8 +176,9 @@ mstch::node study_section(const fs::path& run_folder) {
   section["time_step"] = uncertainty_table(s, source, true);
   if (rows.empty()) {
     section["no_refinement"] = mstch::map{
-        {"text", "This study ran one resolution only: a discretisation uncertainty needs three "
-                 "(sphwall study --refine dx1,dx2,dx3), so none of its figures has one."}};
+        {"text", std::string("This study ran one resolution only: a discretisation uncertainty "
+                             "needs three (sphwall study --refine dx1,dx2,dx3), so none of its "
+                             "figures has one.")}};
   }
   section["plots"] = study_figures(s, primary, study, to_study);
   return section;

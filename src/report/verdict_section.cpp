@@ -74,6 +74,11 @@ bool figure_row(HeadlineTable& t, const json& s, const std::string& label, const
   return true;
 }
 
+// A factor of the summary: a number, or "inf" where it has no thrust.
+bool is_factor(const json* node) {
+  return node != nullptr && (node->is_number() || (node->is_string() && *node == "inf"));
+}
+
 // The value cell of a factor: the number, or ∞ for the summary's "inf" (no thrust).
 void factor_value_cell(HeadlineTable& t, const json& s, const std::string& key) {
   if (const auto v = number_at(s, key)) {
@@ -163,7 +168,7 @@ std::vector<double> wall_rows(HeadlineTable& t, const json& s, const std::option
 void check_row(HeadlineTable& t, const json& s, const std::string& label, const char* factor,
                const char* minimum, const char* pass) {
   const std::string key = at(keys::kDesignChecks, factor);
-  if (find_path(s, key) == nullptr) return;
+  if (!is_factor(find_path(s, key))) return;
   t.add_row(label);
   factor_value_cell(t, s, key);
   unit(t, "-");
@@ -179,7 +184,7 @@ void unit_limit_row(HeadlineTable& t, const json& s, const std::string& label,
                     const std::string& key, const std::string& below, const std::string& stands,
                     const std::string& fails) {
   const json* node = find_path(s, key);
-  if (node == nullptr || !(node->is_number() || (node->is_string() && *node == "inf"))) return;
+  if (!is_factor(node)) return;
   t.add_row(label);
   factor_value_cell(t, s, key);
   unit(t, "-");
@@ -297,7 +302,14 @@ mstch::node verdict_section(const json& summary, const fs::path& run_folder) {
   }
   if (study) {
     if (const std::string where = ensemble_measured_at(study->manifest); !where.empty()) {
-      note("The std over seeds is measured over " + where + " (docs/method.md §26).");
+      std::string text = "The std over seeds is measured over " + where;
+      const auto seeds_dx = number_at(study->manifest, keys::path(contract::study::kEnsemble,
+                                                                  contract::study::ensemble::kDx));
+      const auto dx = number_at(summary, keys::kDx);
+      if (seeds_dx && dx && std::abs(*dx - *seeds_dx) > 1e-9 * *seeds_dx) {
+        text += fmt::format(", not at this run's dx = {}", millimetres(*dx));
+      }
+      note(text + " (docs/method.md §26).");
     }
   }
   if (checks) {

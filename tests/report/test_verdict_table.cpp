@@ -241,9 +241,13 @@ TEST(VerdictTable, InAStudyHoldsTheFinalDisplacementWithItsBandAndTheSpreadOverS
     EXPECT_NE(row.find(cell), std::string::npos) << cell << "\nin: " << row;
   }
   EXPECT_NE(html.find("The std over seeds is measured over 3 seeds at dx = 200 mm, each soil "
-                      "lattice moved by up to 0.001 dx"),
+                      "lattice moved by up to 0.001 dx, not at this run&#39;s dx = 50 mm"),
             std::string::npos);
   EXPECT_NE(html.find("dx 50 mm to 200 mm"), std::string::npos);
+  // The made-up study lists no run of its refinement: its section says why it has none (words,
+  // not a stray "true" from a text taken for a flag).
+  EXPECT_NE(html.find("This study ran one resolution only"), std::string::npos);
+  EXPECT_EQ(html.find(">true<"), std::string::npos);
   expect_traced(run, table, 14);
 }
 
@@ -284,7 +288,8 @@ TEST(VerdictTable, TheDefaultCasesStudyLeadsWithTheBandTheRestTimeAndEveryCheck)
   }
   EXPECT_NE(row.find("data-key=\"ensemble.statistics.wall_final_displacement_x_m.std\""),
             std::string::npos);
-  EXPECT_NE(html.find("2 seeds at dx = 800 mm, each soil lattice moved by up to 0.001 dx"),
+  EXPECT_NE(html.find("2 seeds at dx = 800 mm, each soil lattice moved by up to 0.001 dx, not "
+                      "at this run&#39;s dx = 400 mm"),
             std::string::npos);
   // Whether and when the wall came to rest: the rest time when the summary has one, else its
   // speed at the end.
@@ -331,6 +336,9 @@ TEST(VerdictTable, TheDefaultCasesStudyLeadsWithTheBandTheRestTimeAndEveryCheck)
                       "wall_final_displacement_x_m.discretisation_uncertainty.band_low\""),
             std::string::npos)
       << study_table;
+  EXPECT_NE(study_html.find("U and the band over dx are those of the three finest runs"),
+            std::string::npos);
+  EXPECT_EQ(study_html.find(">true<"), std::string::npos);
   expect_traced(study, study_table, 6);
   for (const auto& r : testing::relative_references(study_html)) {
     EXPECT_TRUE(fs::exists(study / r)) << r;
