@@ -72,8 +72,15 @@ TEST(Sweep, SecondRunSkipsFinishedVariantsAndRunsOnlyNewOnes) {
   ASSERT_EQ(third.exit_code, contract::kOk) << third.output;
   EXPECT_EQ(count(third.output, "already finished, skipped"), 2u) << third.output;
   EXPECT_EQ(count(third.output, "sweep: started youngs_modulus_4000000.0"), 1u) << third.output;
-  EXPECT_EQ(count(testing::read_text(out / contract::kReport), "/report.html\">youngs_modulus_"),
-            3u);
+  // Both the verdict table under the title and the table of all variants link each of them.
+  const std::string html = testing::read_text(out / contract::kReport);
+  const auto table = [&](const std::string& name) {
+    const auto start = html.find("<table class=\"numbers " + name + "\">");
+    return start == std::string::npos ? std::string()
+                                      : html.substr(start, html.find("</table>", start) - start);
+  };
+  EXPECT_EQ(count(table("headline"), "/report.html\">youngs_modulus_"), 3u);
+  EXPECT_EQ(count(table("variants"), "/report.html\">youngs_modulus_"), 3u);
 }
 
 TEST(Sweep, ProductOfSceneFilesAndAValueRunsEveryCombination) {
