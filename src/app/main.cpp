@@ -109,7 +109,8 @@ int main(int argc, char** argv) {
   auto* ensemble_dx_option = study_cmd->add_option(
       "--ensemble-dx", ensemble_dx,
       "the ensemble's lattice spacing dx (m; default: the finest of --refine, the scene's own "
-      "without it), e.g. 0.2 for a spread that costs little beside a fine refinement");
+      "without it), e.g. 0.1: a coarser dx costs less, but its spread can be smaller than the "
+      "finest run's (docs/validation.md)");
   study_cmd->add_option("-o,--output", study.output, "study folder (default: study)");
   study_cmd->add_option("--vary", study.vary,
                         "also run the refinement with a setting changed: key=v1,v2 (h_over_dx, "
