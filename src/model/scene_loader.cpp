@@ -270,10 +270,9 @@ struct SceneBuilder {
   // A prescribed motion (docs/method.md §11a) must keep the wall inside the domain to the end.
   void check_prescribed_motion(const Scene& s, const WallSpec& w, const std::string& k) {
     const std::vector<Vec2> outline = initial_outline(w);
-    const Vec2 pivot = w.pivot == "heel"  ? outline[0]
-                       : w.pivot == "toe" ? outline[1]
-                                          : polygon_mass(outline).centroid;
-    const PrescribedMotion motion{w.velocity_x, w.velocity_y, w.rotation_rate, Vec2::Zero()};
+    const Vec2 centre = polygon_mass(outline).centroid;
+    const PrescribedMotion motion = prescribed_motion_of(w, outline, centre);
+    const Vec2 pivot = centre + motion.pivot_in_body;
     const auto exit = first_exit(outline, pivot, motion, s.domain.min, s.domain.max,
                                  w.release_time, s.end_time);
     if (!exit) return;

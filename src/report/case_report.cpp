@@ -169,10 +169,7 @@ fs::path write_case_report(const fs::path& run_folder, const std::optional<Paren
     page["plastic_strain_panel"] = mstch::map{{"src", strain_panel}};
   }
 
-  const fs::path html = run_folder / contract::kReport;
-  write_text_atomically(run_folder / contract::kStylesheet, template_text(contract::kStylesheet));
-  write_text_atomically(html, render_page("case", page));
-  return html;
+  return write_report_page(run_folder, "case", page);
 }
 
 }  // namespace sphwall::report

@@ -465,10 +465,7 @@ fs::path write_fos_report(const fs::path& folder) {
       {"accuracy", accuracy_cost(manifest)},
       {"logs", fs::exists(folder / contract::kLogsFolder)},
   };
-  const fs::path html = folder / contract::kReport;
-  write_text_atomically(folder / contract::kStylesheet, template_text(contract::kStylesheet));
-  write_text_atomically(html, render_page("fos", page));
-  return html;
+  return write_report_page(folder, "fos", page);
 }
 
 }  // namespace sphwall::report

@@ -217,10 +217,7 @@ fs::path write_study_report(const fs::path& folder) {
       {"has_plots", !plots.empty()},
       {"logs", fs::exists(folder / contract::kLogsFolder)},
   };
-  const fs::path html = folder / contract::kReport;
-  write_text_atomically(folder / contract::kStylesheet, template_text(contract::kStylesheet));
-  write_text_atomically(html, render_page("study", page));
-  return html;
+  return write_report_page(folder, "study", page);
 }
 
 }  // namespace sphwall::report

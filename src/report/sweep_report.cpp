@@ -263,10 +263,7 @@ fs::path write_sweep_report(const fs::path& folder) {
       {"variants", rows},
       {"logs", fs::exists(folder / contract::kLogsFolder)},
   };
-  const fs::path html = folder / contract::kReport;
-  write_text_atomically(folder / contract::kStylesheet, template_text(contract::kStylesheet));
-  write_text_atomically(html, render_page("sweep", page));
-  return html;
+  return write_report_page(folder, "sweep", page);
 }
 
 }  // namespace sphwall::report

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "contract/run_folder.hpp"
+#include "core/atomic_file.hpp"
+
 namespace sphwall::report {
 
 const std::string& template_text(const std::string& name) {
@@ -20,6 +23,14 @@ std::string render_page(const std::string& page, const mstch::map& context) {
     }
   }
   return mstch::render(template_text(page + extension), context, partials);
+}
+
+std::filesystem::path write_report_page(const std::filesystem::path& folder,
+                                        const std::string& page, const mstch::map& context) {
+  const std::filesystem::path html = folder / contract::kReport;
+  write_text_atomically(folder / contract::kStylesheet, template_text(contract::kStylesheet));
+  write_text_atomically(html, render_page(page, context));
+  return html;
 }
 
 }  // namespace sphwall::report

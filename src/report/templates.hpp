@@ -2,6 +2,7 @@
 // cmake/embed_templates.cmake), and the one call that fills them.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <mstch/mstch.hpp>
 #include <string>
@@ -17,5 +18,10 @@ const std::string& template_text(const std::string& name);
 // Fills `page` ("case" or "sweep") with `context`; every "*.mustache" file is a partial by its
 // name without the extension.
 std::string render_page(const std::string& page, const mstch::map& context);
+
+// Writes folder/report.html rendered from `page` with `context`, and the stylesheet beside it
+// (each atomically); returns the page's path.
+std::filesystem::path write_report_page(const std::filesystem::path& folder,
+                                        const std::string& page, const mstch::map& context);
 
 }  // namespace sphwall::report

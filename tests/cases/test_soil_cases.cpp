@@ -178,9 +178,7 @@ TEST(WallOnSoil, ItsBaseTakesTheBaseFrictionAndTheGroundYieldsUnderIt) {
     const auto out = testing::scratch_dir("wall_on_sand_" + mu);
     const auto result = run_sphwall(
         "run " + file.string() + " -o " + out.string() +
-        " --quiet --set sph.dx=0.2 --set time.end=2.0 --set local_damping.until=2.0"
-        " --set sph.kernel=wendland_c2 --set sph.h_over_dx=1.5"
-        " --set walls.retaining.base_friction=" + mu);
+        " --quiet --set sph.dx=0.2 --set walls.retaining.base_friction=" + mu);
     EXPECT_EQ(result.exit_code, contract::kOk) << result.output;
     return read_summary(out);
   };

@@ -23,6 +23,12 @@ void PrescribedMotion::move(double t, RigidBody& body) const {
   body.angular_velocity = omega;
 }
 
+PrescribedMotion prescribed_motion_of(const WallSpec& wall, const std::vector<Vec2>& polygon,
+                                      const Vec2& centre) {
+  const Vec2 pivot = wall.pivot == "heel" ? polygon[0] : wall.pivot == "toe" ? polygon[1] : centre;
+  return {wall.velocity_x, wall.velocity_y, wall.rotation_rate, pivot - centre};
+}
+
 std::optional<Exit> first_exit(std::vector<Vec2> outline, Vec2 pivot,
                                const PrescribedMotion& motion, const Vec2& lo, const Vec2& hi,
                                double start, double end) {

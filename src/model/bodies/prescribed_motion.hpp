@@ -12,6 +12,7 @@
 
 #include "core/types.hpp"
 #include "model/bodies/rigid_body.hpp"
+#include "model/bodies/wall_spec.hpp"
 
 namespace sphwall {
 
@@ -28,6 +29,12 @@ struct PrescribedMotion {
   // Sets the body's V and Ω at time t (eq. 11a.1).
   void move(double t, RigidBody& body) const;
 };
+
+// The wall's prescribed motion as its table gives it, its pivot in the frame of `polygon` (the
+// wall's heel, toe, front top, back top) whose centre of mass is `centre`: the heel, the toe or
+// the centre itself.
+PrescribedMotion prescribed_motion_of(const WallSpec& wall, const std::vector<Vec2>& polygon,
+                                      const Vec2& centre);
 
 // Where the outline first leaves the box [lo, hi] when its points move rigidly with the pivot
 // `pivot` under `motion` from t = start to `end` (4000 midpoint steps): the time and the

@@ -26,15 +26,6 @@ WallMotion motion_of(const std::string& name) {
   return name == "prescribed" ? WallMotion::Prescribed : WallMotion::Free;
 }
 
-// The wall's prescribed motion (docs/method.md §11a), its pivot a vertex of the body polygon
-// (heel, toe: kVertexNames' order) or its centre of mass.
-PrescribedMotion prescribed_motion_of(const WallSpec& spec, const std::vector<Vec2>& polygon) {
-  PrescribedMotion m{spec.velocity_x, spec.velocity_y, spec.rotation_rate, Vec2::Zero()};
-  if (spec.pivot == "heel") m.pivot_in_body = polygon[0];
-  if (spec.pivot == "toe") m.pivot_in_body = polygon[1];
-  return m;
-}
-
 double base_friction_of(const WallSpec& spec) {
   return spec.motion == "no_sliding" ? std::numeric_limits<double>::infinity() : spec.base_friction;
 }
@@ -98,7 +89,7 @@ RigidWall::RigidWall(const WallSpec& spec, const ParticleSet& particles, std::si
       soil_(first_dummy, end_dummy, {spec.soil_friction, spec.soil_adhesion * dx},
             {base_friction_of(spec), spec.base_adhesion * dx}, spec.contact_distance_over_dx * dx),
       gravity_(std::move(gravity)),
-      prescribed_(prescribed_motion_of(spec, body_polygon_)),
+      prescribed_(prescribed_motion_of(spec, body_polygon_, Vec2::Zero())),
       first_(first_dummy),
       end_(end_dummy) {
   // Start resting on the base: sunk by the static penetration M g(0) / k so the contact
