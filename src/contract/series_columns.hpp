@@ -40,6 +40,8 @@ inline constexpr char kGroundAccelerationY[] = "ground_acceleration_y";
 // force ratio, mean over the soil and the walls, and its largest value over the soil.
 inline constexpr char kUnbalancedForceRatio[] = "unbalanced_force_ratio";
 inline constexpr char kUnbalancedForceRatioMax[] = "unbalanced_force_ratio_max";
+// A stage advanced in equilibrium (eq. 15a.3): the step time its holds took so far, s.
+inline constexpr char kHeldTime[] = "held_time";
 }  // namespace column
 
 // The columns of one rigid wall, in the order the wall writes them.

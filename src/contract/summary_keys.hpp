@@ -132,6 +132,17 @@ inline constexpr char kEndKineticEnergy[] = "end_kinetic_energy";
 inline constexpr char kEndRatio[] = "end_unbalanced_force_ratio";
 inline constexpr char kEndRatioMax[] = "end_unbalanced_force_ratio_max";
 inline constexpr char kBelowTarget[] = "below_target";
+// How a quasi-static stage's load advanced (docs/method.md §15a): "schedule" or "equilibrium";
+// advanced in equilibrium, the step time its holds took over the piece, and over the whole
+// stage the holds let go at hold_limit.
+inline constexpr char kAdvance[] = "advance";
+inline constexpr char kHeldTime[] = "held_time_s";
+inline constexpr char kHoldLimit[] = "hold_limit_s";
+inline constexpr char kHoldsLetGo[] = "holds_let_go";
+namespace advance {
+inline constexpr char kSchedule[] = "schedule";
+inline constexpr char kEquilibrium[] = "equilibrium";
+}  // namespace advance
 }  // namespace stage
 
 inline constexpr char kWall[] = "wall";

@@ -126,6 +126,16 @@ class AdjustsMaterials {
   virtual void adjust_materials(double time, std::vector<std::unique_ptr<Material>>& materials) = 0;
 };
 
+// An effect that can hold the run's clock for a step: a quasi-static stage advanced in
+// equilibrium (docs/method.md §15a, eq. 15a.3). A held step is taken with the stable Δt, not
+// cut at the next output, and the time stands still, so every schedule of load stands still
+// with it while the soil and the walls move towards equilibrium. Asked once before each step.
+class HoldsTime {
+ public:
+  virtual ~HoldsTime() = default;
+  virtual bool holds_time() const = 0;
+};
+
 // State carried from step to step, for checkpoints; per-soil-particle state is permuted when
 // the solver reorders the soil (slot k then holds the particle that was at order[k]).
 class CarriesState {

@@ -267,8 +267,17 @@ struct SceneBuilder {
     }
   }
 
-  // A prescribed motion (docs/method.md §11a) must keep the wall inside the domain to the end.
+  // A prescribed motion (docs/method.md §11a) must keep the wall inside the domain to the end,
+  // and follows the run's time step by step, which a stage advanced in equilibrium holds.
   void check_prescribed_motion(const Scene& s, const WallSpec& w, const std::string& k) {
+    if (text("local_damping.advance") == "equilibrium" &&
+        real("local_damping.until") > real("local_damping.from")) {
+      fail(node("local_damping.advance"),
+           fmt::format("advance = \"equilibrium\" holds the run's time while wall '{}' would go "
+                       "on moving as prescribed; use advance = \"schedule\" with a prescribed "
+                       "motion, or make the wall free or fixed",
+                       w.name));
+    }
     const std::vector<Vec2> outline = initial_outline(w);
     const Vec2 centre = polygon_mass(outline).centroid;
     const PrescribedMotion motion = prescribed_motion_of(w, outline, centre);

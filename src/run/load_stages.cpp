@@ -46,8 +46,12 @@ nlohmann::json quasi_static_stages(const Scene& scene, const LocalDamping& dampi
   const auto energy = series.column(contract::column::kKineticEnergy);
   const auto ratio = series.column(contract::column::kUnbalancedForceRatio);
   const auto ratio_max = series.column(contract::column::kUnbalancedForceRatioMax);
+  const bool in_equilibrium = damping.advance() == LoadAdvance::Equilibrium;
+  const auto held = in_equilibrium ? series.column(contract::column::kHeldTime)
+                                   : std::vector<double>{};
   nlohmann::json out = nlohmann::json::array();
   double begin = from;
+  double held_before = 0.0;
   for (double end : ends) {
     nlohmann::json s = {{st::kKind, st::kind::kQuasiStatic},
                         {st::kFrom, begin},
@@ -55,7 +59,13 @@ nlohmann::json quasi_static_stages(const Scene& scene, const LocalDamping& dampi
                         {st::kDamping,
                          {{st::damping::kKind, st::damping::kLocal},
                           {st::damping::kFactor, rule.factor}}},
-                        {st::kRatioTarget, damping.ratio_target()}};
+                        {st::kRatioTarget, damping.ratio_target()},
+                        {st::kAdvance, in_equilibrium ? st::advance::kEquilibrium
+                                                      : st::advance::kSchedule}};
+    if (in_equilibrium) {
+      s[st::kHoldLimit] = damping.hold_limit();
+      s[st::kHoldsLetGo] = damping.holds().let_go;
+    }
     if (!time.empty()) {
       const std::size_t k = row_at(time, end);
       s[st::kEndTime] = time[k];
@@ -63,6 +73,10 @@ nlohmann::json quasi_static_stages(const Scene& scene, const LocalDamping& dampi
       s[st::kEndRatio] = finite_or_null(ratio[k]);
       s[st::kEndRatioMax] = finite_or_null(ratio_max[k]);
       s[st::kBelowTarget] = ratio[k] < damping.ratio_target();
+      if (in_equilibrium && k < held.size()) {
+        s[st::kHeldTime] = held[k] - held_before;
+        held_before = held[k];
+      }
     }
     out.push_back(s);
     begin = end;

@@ -55,6 +55,7 @@ TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>
     capabilities_.push_back(e.effect->capabilities());
     predicts_velocity_ = predicts_velocity_ || capabilities_.back().reads_predicted_velocity;
     if (auto* a = dynamic_cast<AdjustsMaterials*>(e.effect.get())) material_adjusters_.push_back(a);
+    if (auto* h = dynamic_cast<const HoldsTime*>(e.effect.get())) time_holders_.push_back(h);
   }
   check_write_order();
   for (std::size_t k = 0; k < effects_.size(); ++k) {
@@ -324,7 +325,10 @@ void TimeLoop::step(double max_dt) {
                     "{:g} s at t = {:g} s",
                     max_dt, time_));
   }
-  const double dt = std::min(next_dt_, max_dt);
+  // eq. 15a.3: a held step lands on no output time, since its time does not move.
+  bool held = false;
+  for (const HoldsTime* h : time_holders_) held = held || h->holds_time();
+  const double dt = held ? next_dt_ : std::min(next_dt_, max_dt);
   if (!std::isfinite(dt)) {
     throw std::logic_error(
         fmt::format("no bound on the step at t = {:g} s: no soil, no effect "
@@ -359,7 +363,8 @@ void TimeLoop::step(double max_dt) {
     ScopedTimer timer(timers_[integration_timer_]);
     predict_velocities(dt);
   }
-  time_ += dt;
+  if (!held) time_ += dt;
+  last_held_ = held;
   for (AdjustsMaterials* a : material_adjusters_) a->adjust_materials(time_, materials_);
   StepContext ctx = context(dt);
   const StressAndDensityUpdate update(particles_, materials_, dt);

@@ -44,7 +44,8 @@ class TimeLoop {
 
   // Neighbours and accelerations of the initial state.
   void initialise();
-  // One step of next_dt(), at most `max_dt` (> 0) long. Throws NumericalFailure
+  // One step of next_dt(), at most `max_dt` (> 0) long; a held step (HoldsTime) takes next_dt()
+  // whole and leaves time() where it was. Throws NumericalFailure
   // (health_checks.hpp), and std::logic_error when max_dt is not positive or neither the
   // soil, an effect nor max_dt bounds the step (no soil, no effect limit and max_dt infinite).
   void step(double max_dt);
@@ -65,6 +66,8 @@ class TimeLoop {
 
   double time() const { return time_; }
   std::size_t steps() const { return steps_; }
+  // Whether the last step was held: taken with the time standing still (effect.hpp, HoldsTime).
+  bool last_step_held() const { return last_held_; }
   double last_dt() const { return last_dt_; }
   // The stable step from the current state (docs/method.md §17): the smallest of the soil's
   // Courant and force limits (+infinity without soil) and every effect's max_time_step
@@ -100,6 +103,7 @@ class TimeLoop {
   std::vector<ActiveEffect> effects_;
   std::vector<Capabilities> capabilities_;  // of effects_, asked once
   std::vector<AdjustsMaterials*> material_adjusters_;  // the effects_ that adjust materials
+  std::vector<const HoldsTime*> time_holders_;          // the effects_ that can hold the clock
   std::unique_ptr<Kernel> kernel_;
   VerletNeighbourSearch search_;
   NeighbourLists neighbours_;
@@ -118,6 +122,7 @@ class TimeLoop {
   double last_dt_ = 0.0;
   double next_dt_ = 0.0;
   std::size_t steps_ = 0;
+  bool last_held_ = false;
   ParticleScan scan_;
   std::vector<PhaseTimer> timers_;  // effects first, in effects_ order, then the solver's own
   std::size_t neighbour_timer_, stress_timer_, integration_timer_, health_timer_;

@@ -5,11 +5,17 @@
 //   - the geostatic column settles to the elastic solution, σ_xx/σ_yy = ν/(1 − ν), with the
 //     unbalanced-force ratio below its target at the stage's end;
 //   - gravity doubled in one step and held reaches the state a slow ramp reaches: the top's
-//     elastic settlement ρ g H²/(2M) at 2 g.
+//     elastic settlement ρ g H²/(2M) at 2 g;
+//   - advanced in equilibrium (eq. 15a.3), a load doubled within 20 ms rises through balanced
+//     states, and ends where the schedule's rate ends it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "contract/run_folder.hpp"
 #include "run_command.hpp"
@@ -97,6 +103,66 @@ TEST(LocalDamping, AStagedLoadReachesTheStateOfASlowRamp) {
   }
   EXPECT_NEAR(staged[keys::kValidation]["top_settlement_m"].get<double>(),
               ramped[keys::kValidation]["top_settlement_m"].get<double>(), 0.01 * settlement_2g);
+}
+
+// The largest value of series.csv's column `name` over t in (from, to].
+double largest_over(const fs::path& out, const std::string& name, double from, double to) {
+  std::ifstream in(out / contract::kSeriesCsv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) {
+    header.push_back(line.substr(0, line.find('[')));
+  }
+  const auto column = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
+                                               header.begin());
+  EXPECT_LT(column, header.size()) << name;
+  double largest = -1.0;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::stringstream r(line); std::getline(r, line, ',');) row.push_back(std::stod(line));
+    if (row[0] > from && row[0] <= to && column < row.size()) largest = std::max(largest, row[column]);
+  }
+  return largest;
+}
+
+// 1 g to 2 g over 20 ms (0.43 of the column's first period) on the Wendland kernel, which holds
+// the compressed lattice over the long holds (docs/method.md §2a), series every 1 ms.
+TEST(LocalDamping, ALoadAdvancedInEquilibriumRisesThroughBalancedStates) {
+  const std::string common =
+      std::string(kLocalInsteadOfViscous) +
+      " --set time.end=0.6 --set time.series_interval=0.001 --set sph.kernel=wendland_c2"
+      " --set sph.h_over_dx=1.5 --set gravity.schedule=[[0.0,1.0],[0.3,1.0],[0.32,2.0]]";
+  const auto fast = testing::scratch_dir("geostatic_fast_schedule");
+  const auto held = testing::scratch_dir("geostatic_fast_equilibrium");
+  for (const auto& [out, advance] : {std::pair{fast, "schedule"}, std::pair{held, "equilibrium"}}) {
+    const auto r = testing::run_sphwall("run " + kColumn.string() + " -o " + out.string() +
+                                        " --quiet " + common +
+                                        " --set local_damping.advance=" + advance);
+    ASSERT_EQ(r.exit_code, contract::kOk) << r.output;
+  }
+  // At the schedule's rate the ramp's rows are far from balance (measured R up to 0.37). Held,
+  // each step that advances adds at most its own increment of load, ġΔt/g ≈ 0.005 at this Δt
+  // (about 1e-4 s), to a state balanced to the target 1e-3: measured 0.0066 at most.
+  const double r_fast = largest_over(fast, contract::column::kUnbalancedForceRatio, 0.3, 0.32);
+  const double r_held = largest_over(held, contract::column::kUnbalancedForceRatio, 0.3, 0.32);
+  EXPECT_GT(r_fast, 0.1);
+  EXPECT_LT(r_held, 1e-3 + 0.01);
+  EXPECT_GT(largest_over(held, contract::column::kHeldTime, 0.3, 0.32), 0.0);
+  // Both end at the elastic settlement of 2 g (within the scene's 5 %), and at the same state.
+  const double M = 5.0e6 * 0.7 / (1.3 * 0.4);
+  const double settlement_2g = 2000.0 * 2.0 * 9.81 * 1.0 / (2.0 * M);
+  const auto s_fast = testing::read_summary(fast), s_held = testing::read_summary(held);
+  const double top_fast = s_fast[keys::kValidation]["top_settlement_m"].get<double>();
+  const double top_held = s_held[keys::kValidation]["top_settlement_m"].get<double>();
+  EXPECT_NEAR(top_held, settlement_2g, 0.05 * settlement_2g);
+  EXPECT_NEAR(top_held, top_fast, 0.01 * settlement_2g);
+  // summary.json says how the stage advanced and what its holds took.
+  const auto& ramp = s_held[keys::kStages][1];
+  EXPECT_EQ(ramp[keys::stage::kAdvance], keys::stage::advance::kEquilibrium);
+  EXPECT_GT(ramp[keys::stage::kHeldTime].get<double>(), 0.0);
+  EXPECT_EQ(ramp[keys::stage::kHoldsLetGo].get<int>(), 0);
+  EXPECT_EQ(s_fast[keys::kStages][1][keys::stage::kAdvance], keys::stage::advance::kSchedule);
 }
 
 }  // namespace

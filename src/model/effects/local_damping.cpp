@@ -17,7 +17,39 @@ constexpr std::size_t kSumBlock = 4096;
 
 }  // namespace
 
+// A step is held when its time is the last step's (TimeLoop::step, eq. 15a.3).
+void LocalDamping::record_hold(const StepContext& ctx) {
+  const bool held = ctx.time == holds_.clock && ctx.dt > 0.0;
+  if (held) {
+    holds_.held_time += ctx.dt;
+    holds_.current += ctx.dt;
+    ++holds_.held_steps;
+  } else {
+    if (holds_.current >= hold_limit_) ++holds_.let_go;
+    holds_.current = 0.0;
+  }
+  holds_.clock = ctx.time;
+}
+
+bool LocalDamping::holds_time() const {
+  return advance_ == LoadAdvance::Equilibrium && rule_.active(holds_.clock) &&
+         last_.ratio > ratio_target_ && holds_.current < hold_limit_;
+}
+
+void LocalDamping::save_state(EffectState& out) const {
+  out.arrays["holds"] = {holds_.held_time, static_cast<double>(holds_.held_steps),
+                         static_cast<double>(holds_.let_go), holds_.current, holds_.clock,
+                         last_.ratio, last_.ratio_max};
+}
+
+void LocalDamping::restore_state(const EffectState& in) {
+  const auto& h = in.get("holds", 7);
+  holds_ = {h[0], static_cast<std::size_t>(h[1]), static_cast<std::size_t>(h[2]), h[3], h[4]};
+  last_ = {h[5], h[6]};
+}
+
 void LocalDamping::forces(StepContext& ctx) {
+  record_hold(ctx);
   ParticleSet& p = ctx.particles;
   const std::size_t n = p.soil_count();
   const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
@@ -63,13 +95,16 @@ void LocalDamping::forces(StepContext& ctx) {
 }
 
 std::vector<SeriesColumn> LocalDamping::series_columns() const {
-  return {{contract::column::kUnbalancedForceRatio, "-"},
-          {contract::column::kUnbalancedForceRatioMax, "-"}};
+  std::vector<SeriesColumn> columns = {{contract::column::kUnbalancedForceRatio, "-"},
+                                       {contract::column::kUnbalancedForceRatioMax, "-"}};
+  if (advance_ == LoadAdvance::Equilibrium) columns.push_back({contract::column::kHeldTime, "s"});
+  return columns;
 }
 
 void LocalDamping::append_series(std::vector<double>& row) const {
   row.push_back(last_.ratio);
   row.push_back(last_.ratio_max);
+  if (advance_ == LoadAdvance::Equilibrium) row.push_back(holds_.held_time);
 }
 
 namespace {
@@ -81,7 +116,15 @@ void declare(Declarations& d) {
   d.real("until", "s", "0.0", {0.0},
          "the stage ends at this time (0: no quasi-static stage, nothing is built)");
   d.real("ratio_target", "-", "1.0e-3", {0.0, 1.0, true},
-         "the unbalanced-force ratio R a stage's end is held to (reported, docs/method.md §15a)");
+         "the unbalanced-force ratio R a stage's end is held to (reported; with advance = "
+         "\"equilibrium\" every step's, eq. 15a.3)");
+  d.add("advance", ParamType::Choice, "-", "\"schedule\"",
+        "how the stage's load advances: schedule (with the run's time) or equilibrium (the time, "
+        "and every schedule of load with it, held while R > ratio_target; eq. 15a.3)")
+      .choices = {"schedule", "equilibrium"};
+  d.real("hold_limit", "s", "1.0", {0.0, 1e6, true},
+         "with advance = \"equilibrium\": a hold that lasts this long in step time is let go "
+         "(and counted in summary.json's stages)");
 }
 
 std::optional<std::string> implied(const Scene& scene) {
@@ -104,9 +147,11 @@ std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reas
       walls.push_back(wall);
     }
   }
-  return one_effect(
-      std::make_unique<LocalDamping>(rule, s.real("ratio_target"), gravity, std::move(walls)),
-      reason);
+  const LoadAdvance advance =
+      s.text("advance") == "equilibrium" ? LoadAdvance::Equilibrium : LoadAdvance::Schedule;
+  return one_effect(std::make_unique<LocalDamping>(rule, s.real("ratio_target"), advance,
+                                                   s.real("hold_limit"), gravity, std::move(walls)),
+                    reason);
 }
 
 }  // namespace

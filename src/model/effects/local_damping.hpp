@@ -6,6 +6,10 @@
 // a_i the soil particle's acceleration from every force before the damping, F_w a wall's
 // resultant (its weight, the soil's load and its base contact). It runs after every other
 // force (placement Last), so what it damps is the whole unbalanced force.
+// Advanced in equilibrium (advance = "equilibrium", eq. 15a.3), it holds the run's clock, and
+// with it every schedule of load, for each step after one whose R exceeds the target, so that
+// the load rises only through states within the target of equilibrium; a hold that lasts
+// `hold_limit` of step time is let go, and counted.
 #pragma once
 
 #include <optional>
@@ -18,30 +22,60 @@
 
 namespace sphwall {
 
+// How a quasi-static stage's load advances (docs/method.md §15a).
+enum class LoadAdvance {
+  Schedule,     // with the run's time, at the schedule's rate
+  Equilibrium,  // the time held while R > ratio_target (eq. 15a.3)
+};
+
+// What the holds of a stage advanced in equilibrium took.
+struct HoldRecord {
+  double held_time = 0.0;        // Σ Δt of the held steps, s
+  std::size_t held_steps = 0;
+  std::size_t let_go = 0;        // holds that reached hold_limit and were let go
+  double current = 0.0;          // Σ Δt of the hold going on, s
+  double clock = -1.0;           // the run's time of the last step seen
+};
+
 struct UnbalancedForce {
   double ratio = 0.0;      // R, eq. 15a.2
   double ratio_max = 0.0;  // R_max
 };
 
-class LocalDamping final : public Effect, public WritesSeries {
+class LocalDamping final : public Effect,
+                           public WritesSeries,
+                           public HoldsTime,
+                           public CarriesState {
  public:
-  LocalDamping(LocalDampingRule rule, double ratio_target, std::optional<GravitySchedule> gravity,
-               std::vector<const RigidWall*> walls)
-      : rule_(rule), ratio_target_(ratio_target), gravity_(std::move(gravity)),
-        walls_(std::move(walls)) {}
+  LocalDamping(LocalDampingRule rule, double ratio_target, LoadAdvance advance, double hold_limit,
+               std::optional<GravitySchedule> gravity, std::vector<const RigidWall*> walls)
+      : rule_(rule), ratio_target_(ratio_target), advance_(advance), hold_limit_(hold_limit),
+        gravity_(std::move(gravity)), walls_(std::move(walls)) {}
   std::string_view name() const override { return "local_damping"; }
   Capabilities capabilities() const override { return {.phases = {Phase::Forces}}; }
   void forces(StepContext& ctx) override;
   std::vector<SeriesColumn> series_columns() const override;
   void append_series(std::vector<double>& row) const override;
+  // eq. 15a.3: hold the clock while the stage is on and the last step's R exceeds the target.
+  bool holds_time() const override;
+  void save_state(EffectState& out) const override;
+  void restore_state(const EffectState& in) override;
 
   const LocalDampingRule& rule() const { return rule_; }
   double ratio_target() const { return ratio_target_; }
+  LoadAdvance advance() const { return advance_; }
+  double hold_limit() const { return hold_limit_; }
+  const HoldRecord& holds() const { return holds_; }
   const UnbalancedForce& last() const { return last_; }
 
  private:
+  void record_hold(const StepContext& ctx);
+
   LocalDampingRule rule_;
   double ratio_target_;
+  LoadAdvance advance_;
+  double hold_limit_;
+  HoldRecord holds_;
   std::optional<GravitySchedule> gravity_;
   std::vector<const RigidWall*> walls_;
   UnbalancedForce last_;
