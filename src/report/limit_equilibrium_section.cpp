@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "contract/run_folder.hpp"
 #include "report/json_path.hpp"
@@ -44,6 +45,41 @@ mstch::map check_row(const nlohmann::json& summary, const std::string& label,
                     {"verdict_class", std::string(passes ? "pass" : "fail")}};
 }
 
+// Bearing resistance R/V of the foundation soil (EN 1997-1 Annex D, docs/method.md §22c) under
+// the active and the at-rest thrust, or why there is none (a wall on a fixed boundary).
+mstch::array bearing_check_rows(const nlohmann::json& summary) {
+  namespace bk = design::bearing;
+  const std::string bearing = at(design::kBearing);
+  mstch::array rows;
+  const nlohmann::json* applies = find_path(summary, keys::path(bearing, bk::kApplies));
+  if (applies == nullptr || !applies->is_boolean()) return rows;
+  if (!applies->get<bool>()) {
+    rows.push_back(mstch::map{
+        {"label", std::string("Bearing resistance R/V")},
+        {"cells", mstch::array{text_entry("—", "value"),
+                               text_entry(text_at(summary, keys::path(bearing, bk::kNote)),
+                                          "limit")}},
+        {"verdict", std::string("not checked")},
+        {"verdict_class", std::string("")}});
+    return rows;
+  }
+  for (const auto& [key, label, carries, yields] :
+       {std::tuple{bk::kFactor, "Bearing resistance R/V (EN 1997-1 Annex D)", "pass", "fail"},
+        std::tuple{bk::kAtRestFactor, "Bearing R/V at rest (K0)", "carries at rest",
+                   "yields at rest"}}) {
+    const auto f = number_at(summary, keys::path(bearing, key));
+    if (!f) continue;
+    const bool holds = *f >= 1.0;
+    rows.push_back(mstch::map{
+        {"label", std::string(label)},
+        {"cells", mstch::array{value_entry(summary, keys::path(bearing, key), "value"),
+                               text_entry("1: below it the ground under the base yields", "limit")}},
+        {"verdict", std::string(holds ? carries : yields)},
+        {"verdict_class", std::string(holds ? "pass" : "fail")}});
+  }
+  return rows;
+}
+
 mstch::array design_checks_rows(const nlohmann::json& summary) {
   mstch::array rows;
   if (find_path(summary, at(design::kSlidingFactor)) != nullptr) {
@@ -75,6 +111,7 @@ mstch::array design_checks_rows(const nlohmann::json& summary) {
                              design::kBaseEccentricity, design::kMiddleThirdLimit,
                              design::kMiddleThirdPass));
   }
+  for (auto& row : bearing_check_rows(summary)) rows.push_back(std::move(row));
   if (const auto f = factor_value(*find_path(summary, kDesign), design::kSlopeFactor)) {
     const bool stands = *f >= 1.0;
     rows.push_back(
@@ -142,6 +179,25 @@ mstch::map wall_rows(const nlohmann::json& summary) {
       rows.push_back(text_row(label, "kPa", "∞"));
     }
   }
+  namespace bk = design::bearing;
+  const auto b = [](const char* key) { return keys::path(at(design::kBearing), key); };
+  if (number_at(summary, b(bk::kFactor))) {
+    rows.push_back(text_row("bearing resistance by", "", text_at(summary, b(bk::kMethod))));
+    rows.push_back(text_row("foundation soil", "", text_at(summary, b(bk::kMaterial))));
+    add_row(rows, summary, b(bk::kFrictionAngle), "its friction angle φ", "°");
+    add_row(rows, summary, b(bk::kCohesion), "its cohesion c", "kPa", 1e-3);
+    add_row(rows, summary, b(bk::kOverburdenDepth), "overburden depth at the toe", "m");
+    add_row(rows, summary, b(bk::kEffectiveWidth), "effective width B′ = B − 2e", "m");
+    add_row(rows, summary, b(bk::kNq), "N_q", "-");
+    add_row(rows, summary, b(bk::kNc), "N_c", "-");
+    add_row(rows, summary, b(bk::kNgamma), "N_γ", "-");
+    add_row(rows, summary, b(bk::kIq), "i_q (inclination)", "-");
+    add_row(rows, summary, b(bk::kIc), "i_c", "-");
+    add_row(rows, summary, b(bk::kIgamma), "i_γ", "-");
+    add_row(rows, summary, b(bk::kBaseNormal), "base normal force V", "kN/m", 1e-3);
+    add_row(rows, summary, b(bk::kResistance), "bearing resistance R", "kN/m", 1e-3);
+    add_row(rows, summary, b(bk::kAtRestResistance), "R under the at-rest thrust", "kN/m", 1e-3);
+  }
   return rows_table(rows);
 }
 
@@ -189,7 +245,9 @@ mstch::array level_rows(const nlohmann::json& summary) {
         value_entry(summary, level + design::kAtRestOverturningFactor, "at_rest_overturning"),
         value_entry(summary, level + design::kSlopeFactor, "slope"),
         text_entry(yes_no(summary, level + design::kMiddleThirdPass), "middle_third"),
-        value_entry(summary, level + design::kToePressure, "toe_pressure", 1e-3)};
+        value_entry(summary, level + design::kToePressure, "toe_pressure", 1e-3),
+        value_entry(summary, level + design::kBearingFactor, "bearing"),
+        value_entry(summary, level + design::kAtRestBearingFactor, "at_rest_bearing")};
     rows.push_back(mstch::map{{"cells", cells}});
   }
   return rows;

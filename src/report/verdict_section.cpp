@@ -192,8 +192,8 @@ void unit_limit_row(HeadlineTable& t, const json& s, const std::string& label,
   verdict(t, !node->is_number() || node->get<double>() >= 1.0, stands, fails);
 }
 
-// Each design check at the design g: sliding, overturning, the middle third, the slope, and
-// the wall's factors under the at-rest thrusts.
+// Each design check at the design g: sliding, overturning, the middle third, the slope, the
+// bearing of a wall on soil, and the wall's factors under the at-rest thrusts.
 bool design_rows(HeadlineTable& t, const json& s) {
   const json* d = find_path(s, keys::kDesignChecks);
   if (d == nullptr || !d->is_object() || text_at(*d, design::kStatus) == design::status::kNotComputed)
@@ -213,6 +213,17 @@ bool design_rows(HeadlineTable& t, const json& s) {
   }
   unit_limit_row(t, s, "slope F_slope at " + g, at(keys::kDesignChecks, design::kSlopeFactor),
                  "fails below 1", "stands", "fails");
+  // Only a wall on soil has a bearing check (docs/method.md §22c); on a fixed boundary the
+  // design section says why there is none.
+  const std::string bearing = at(keys::kDesignChecks, design::kBearing);
+  if (number_at(s, keys::path(bearing, design::bearing::kFactor))) {
+    unit_limit_row(t, s, "bearing resistance R/V at " + g + " (EN 1997-1 Annex D)",
+                   keys::path(bearing, design::bearing::kFactor), "yields below 1", "pass",
+                   "fail");
+    unit_limit_row(t, s, "bearing R/V under the at-rest thrust (K0)",
+                   keys::path(bearing, design::bearing::kAtRestFactor), "yields below 1",
+                   "carries at rest", "yields");
+  }
   unit_limit_row(t, s, "sliding F_s under the at-rest thrust (K0)",
                  at(keys::kDesignChecks, design::kAtRestSlidingFactor), "moves below 1",
                  "stands at rest", "moves");

@@ -179,6 +179,33 @@ TEST_F(CaseReport, MarksEachDesignCheckPassOrFailByItsMinimum) {
   const std::string sliding = slides ? "pass" : "fail";
   EXPECT_NE(row("Sliding F_s").find("verdict " + sliding + "\">" + sliding), std::string::npos);
   EXPECT_NE(row("Overturning F_t").find("verdict fail\">fail"), std::string::npos);
+  // This wall stands on a fixed boundary: the bearing row says why nothing is checked.
+  const std::string bearing = row("Bearing resistance R&#x2F;V");  // the page escapes '/' 
+  EXPECT_NE(bearing.find("not checked"), std::string::npos) << bearing;
+  EXPECT_NE(bearing.find("fixed boundary"), std::string::npos) << bearing;
+}
+
+// A wall on sand (tests/scenes/wall_on_sand.toml): the report's design checks and its verdict
+// table give the bearing factor of EN 1997-1 Annex D, R/V = 0.706 by the hand calculation of
+// tests/checks/test_design_checks.cpp (BearingCheck), and mark it failed.
+TEST(BearingReport, AWallOnSandShowsItsBearingFactorAndFails) {
+  const auto folder = testing::scratch_dir("report/bearing_on_sand");
+  const fs::path scene = testing::source_dir() / "tests" / "scenes" / "wall_on_sand.toml";
+  const auto run = run_sphwall("run " + scene.string() + " -o " + folder.string() +
+                               " --quiet --report --set time.end=0.05");
+  ASSERT_EQ(run.exit_code, contract::kOk) << run.output;
+  const std::string html = testing::read_text(folder / contract::kReport);
+  const auto row = [&](const std::string& label) {
+    const std::size_t at = html.find(label);
+    return at == std::string::npos ? std::string() : html.substr(at, html.find("</tr>", at) - at);
+  };
+  // The page escapes '/' as &#x2F;; the design table gives four digits, the verdict three.
+  const std::string check = row("Bearing resistance R&#x2F;V (EN 1997-1 Annex D)");
+  EXPECT_NE(check.find(">0.7064<"), std::string::npos) << check;
+  EXPECT_NE(check.find("verdict fail\">fail"), std::string::npos) << check;
+  const std::string verdict = row("bearing resistance R&#x2F;V at ");
+  EXPECT_NE(verdict.find(">0.706<"), std::string::npos) << verdict;
+  EXPECT_NE(html.find("bearing R&#x2F;V under the at-rest thrust (K0)"), std::string::npos);
 }
 
 // The earth-pressure case: the trial wedge's K_a, which for this level sand behind a smooth
