@@ -46,6 +46,16 @@ mstch::node stages_section(const nlohmann::json& summary) {
                             fmt::format("{:g} to {:g}", s.value(st::kFrom, 0.0),
                                         s.value(st::kUntil, 0.0))));
     rows.push_back(text_row("  its damping", "", damping_text(s.value(st::kDamping, nlohmann::json::object()))));
+    if (s.value(st::kAdvance, std::string()) == st::advance::kEquilibrium) {
+      rows.push_back(text_row("  its load advanced", "",
+                              fmt::format("in equilibrium: held while R > {:g} (eq. 15a.3)",
+                                          s.value(st::kRatioTarget, 0.0))));
+      add_row(rows, summary, base + st::kHeldTime, "  step time its holds took", "s");
+      add_row(rows, summary, base + st::kHoldsLetGo, "  holds let go at hold_limit (whole stage)",
+              "-");
+    } else if (s.contains(st::kAdvance)) {
+      rows.push_back(text_row("  its load advanced", "", "at the schedule's rate"));
+    }
     add_row(rows, summary, base + st::kEndKineticEnergy, "  kinetic energy at its end", "J/m");
     add_row(rows, summary, base + st::kEndRatio, "  unbalanced-force ratio R at its end", "-");
     add_row(rows, summary, base + st::kEndRatioMax, "  its largest particle value R_max", "-");

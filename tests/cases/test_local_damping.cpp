@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -163,6 +164,13 @@ TEST(LocalDamping, ALoadAdvancedInEquilibriumRisesThroughBalancedStates) {
   EXPECT_GT(ramp[keys::stage::kHeldTime].get<double>(), 0.0);
   EXPECT_EQ(ramp[keys::stage::kHoldsLetGo].get<int>(), 0);
   EXPECT_EQ(s_fast[keys::kStages][1][keys::stage::kAdvance], keys::stage::advance::kSchedule);
+  // And the report's load stages say it, with the held time of each piece.
+  const auto report = testing::run_sphwall("report " + held.string());
+  ASSERT_EQ(report.exit_code, contract::kOk) << report.output;
+  std::ifstream page(held / contract::kReport);
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("in equilibrium: held while R &gt; 0.001 (eq. 15a.3)"), std::string::npos);
+  EXPECT_NE(html.find("step time its holds took"), std::string::npos);
 }
 
 }  // namespace
