@@ -173,5 +173,22 @@ TEST(LocalDamping, ALoadAdvancedInEquilibriumRisesThroughBalancedStates) {
   EXPECT_NE(html.find("step time its holds took"), std::string::npos);
 }
 
+// A state that cannot balance: the block on the incline with μ = 0.1 < tan θ = 0.3 accelerates
+// (its unbalanced force (sin θ − μ cos θ) M g, R ≈ 0.19). Advanced in equilibrium, its first
+// hold lasts hold_limit (0.05 s of step time) and is let go; the load then follows the schedule
+// until R is back within the target, which it never is, so no other hold begins and the run
+// reaches its end.
+TEST(LocalDamping, AStateThatCannotBalanceIsLetGoOnceAndTheRunGoesOn) {
+  const auto s = testing::run_to_summary(
+      kIncline, "incline_unbalanced",
+      "--set local_damping.until=1.0 --set local_damping.advance=equilibrium"
+      " --set local_damping.hold_limit=0.05 --set walls.block.base_friction=0.1");
+  const auto& stage = s[keys::kStages][0];
+  EXPECT_EQ(stage[keys::stage::kHoldsLetGo].get<int>(), 1);
+  EXPECT_NEAR(stage[keys::stage::kHeldTime].get<double>(), 0.05, 1e-4);
+  EXPECT_GT(stage[keys::stage::kEndRatio].get<double>(), 0.1);
+  EXPECT_NEAR(stage[keys::stage::kEndTime].get<double>(), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace sphwall

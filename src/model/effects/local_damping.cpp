@@ -25,7 +25,10 @@ void LocalDamping::record_hold(const StepContext& ctx) {
     holds_.current += ctx.dt;
     ++holds_.held_steps;
   } else {
-    if (holds_.current >= hold_limit_) ++holds_.let_go;
+    if (holds_.current >= hold_limit_) {
+      ++holds_.let_go;
+      holds_.released = true;
+    }
     holds_.current = 0.0;
   }
   holds_.clock = ctx.time;
@@ -33,19 +36,20 @@ void LocalDamping::record_hold(const StepContext& ctx) {
 
 bool LocalDamping::holds_time() const {
   return advance_ == LoadAdvance::Equilibrium && rule_.active(holds_.clock) &&
-         last_.ratio > ratio_target_ && holds_.current < hold_limit_;
+         last_.ratio > ratio_target_ && holds_.current < hold_limit_ && !holds_.released;
 }
 
 void LocalDamping::save_state(EffectState& out) const {
   out.arrays["holds"] = {holds_.held_time, static_cast<double>(holds_.held_steps),
                          static_cast<double>(holds_.let_go), holds_.current, holds_.clock,
-                         last_.ratio, last_.ratio_max};
+                         holds_.released ? 1.0 : 0.0, last_.ratio, last_.ratio_max};
 }
 
 void LocalDamping::restore_state(const EffectState& in) {
-  const auto& h = in.get("holds", 7);
-  holds_ = {h[0], static_cast<std::size_t>(h[1]), static_cast<std::size_t>(h[2]), h[3], h[4]};
-  last_ = {h[5], h[6]};
+  const auto& h = in.get("holds", 8);
+  holds_ = {h[0], static_cast<std::size_t>(h[1]), static_cast<std::size_t>(h[2]), h[3], h[4],
+            h[5] != 0.0};
+  last_ = {h[6], h[7]};
 }
 
 void LocalDamping::forces(StepContext& ctx) {
@@ -92,6 +96,8 @@ void LocalDamping::forces(StepContext& ctx) {
   // eq. 15a.2; without gravity there is no applied force to measure against.
   last_.ratio = weight > 0.0 ? force / weight : std::nan("");
   last_.ratio_max = g > 0.0 ? largest / g : std::nan("");
+  // Let go (eq. 15a.3), the load follows the schedule until the state is balanced again.
+  if (holds_.released && last_.ratio <= ratio_target_) holds_.released = false;
 }
 
 std::vector<SeriesColumn> LocalDamping::series_columns() const {

@@ -9,7 +9,8 @@
 // Advanced in equilibrium (advance = "equilibrium", eq. 15a.3), it holds the run's clock, and
 // with it every schedule of load, for each step after one whose R exceeds the target, so that
 // the load rises only through states within the target of equilibrium; a hold that lasts
-// `hold_limit` of step time is let go, and counted.
+// `hold_limit` of step time is let go, and counted, and the load then follows the schedule
+// until R is back within the target.
 #pragma once
 
 #include <optional>
@@ -35,6 +36,7 @@ struct HoldRecord {
   std::size_t let_go = 0;        // holds that reached hold_limit and were let go
   double current = 0.0;          // Σ Δt of the hold going on, s
   double clock = -1.0;           // the run's time of the last step seen
+  bool released = false;         // let go, and not yet back within the target since
 };
 
 struct UnbalancedForce {
