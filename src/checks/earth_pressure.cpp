@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
+#include "checks/earth_pressure_coefficients.hpp"
 #include "contract/run_folder.hpp"
 #include "model/effects/gravity.hpp"
 #include "core/geometry.hpp"
@@ -31,6 +33,10 @@ EarthPressureFigures measure_earth_pressure(const Scene& scene, int region_index
   const double below_crack = f.height - f.crack_depth;
   f.active_reference = 0.5 * f.ka * f.unit_weight * below_crack * below_crack;
   f.kp = 1.0 / f.ka;
+  if (!scene.walls.empty()) f.wall_friction_angle = std::atan(scene.walls.front().soil_friction);
+  f.passive_by_lancellotta = f.wall_friction_angle > 0.0 && run.cohesion == 0.0 &&
+                             f.wall_friction_angle <= run.friction_angle;
+  if (f.passive_by_lancellotta) f.kp = lancellotta_kp(run.friction_angle, f.wall_friction_angle);
   f.passive_reference = 0.5 * f.kp * f.unit_weight * f.height * f.height +
                         2.0 * run.cohesion * std::sqrt(f.kp) * f.height;
   if (scene.walls.empty()) return f;
@@ -87,7 +93,8 @@ nlohmann::json to_json(const EarthPressureFigures& f) {
           {"active_thrust_N_per_m", f.active_thrust},
           {"active_ratio", f.active_reference > 0 ? f.active_thrust / f.active_reference : 0.0},
           {"active_samples", f.active_samples},
-          {"kp_rankine", f.kp},
+          {f.passive_by_lancellotta ? "kp_lancellotta" : "kp_rankine", f.kp},
+          {"wall_friction_angle_deg", f.wall_friction_angle * 180.0 / std::numbers::pi},
           {"passive_reference_N_per_m", f.passive_reference},
           {"passive_thrust_N_per_m", f.passive_thrust},
           {"passive_ratio", f.passive_samples > 0 ? f.passive_thrust / f.passive_reference : 0.0},
@@ -102,8 +109,12 @@ nlohmann::json to_json(const EarthPressureFigures& f) {
           {key::kReference, "at rest: 0.5 K0 gamma H^2, K0 = 1 - sin(phi) of the scene; active "
                         "(wall moved 0.001H-0.01H): Rankine-Bell 0.5 Ka gamma (H - z_c)^2, "
                         "z_c = 2c/(gamma sqrt(Ka)), Ka = tan^2(45 - phi/2), phi and c the run's "
-                        "soil's (docs/method.md 8a); passive (wall pushed 0.01H-0.03H): "
-                        "Rankine-Bell 0.5 Kp gamma H^2 + 2c sqrt(Kp) H, Kp = 1/Ka"}};
+                        "soil's (docs/method.md 8a); passive (wall pushed 0.01H-0.03H): " +
+                            std::string(f.passive_by_lancellotta
+                                            ? "0.5 Kp gamma H^2, Kp of Lancellotta 2002 for the "
+                                              "wall's friction delta (horizontal thrust)"
+                                            : "Rankine-Bell 0.5 Kp gamma H^2 + 2c sqrt(Kp) H, "
+                                              "Kp = 1/Ka")}};
 }
 
 }  // namespace sphwall

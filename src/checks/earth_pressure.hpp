@@ -26,6 +26,10 @@ struct EarthPressureFigures {
   double active_thrust = 0.0;      // mean while 0.001 H ≤ displacement ≤ 0.01 H
   std::size_t active_samples = 0;
   double kp = 0.0, passive_reference = 0.0;  // N/m
+  // The wall's friction δ = atan(soil_friction); above 0 on cohesionless soil the passive
+  // reference is Lancellotta's (earth_pressure_coefficients.hpp), Rankine's otherwise.
+  double wall_friction_angle = 0.0;
+  bool passive_by_lancellotta = false;
   double passive_thrust = 0.0;  // mean while 0.01 H ≤ −displacement ≤ 0.03 H
   std::size_t passive_samples = 0;
   double active_base_friction = 0.0;  // the base's friction over the same window, N/m

@@ -77,4 +77,13 @@ CoulombKa mononobe_okabe_kae(double phi, double delta, double alpha, double beta
           ""};
 }
 
+double lancellotta_kp(double friction_angle, double wall_friction_angle) {
+  const double sin_phi = std::sin(friction_angle), sin_delta = std::sin(wall_friction_angle);
+  const double cos_delta = std::cos(wall_friction_angle);
+  const double two_theta = std::asin(sin_delta / sin_phi) + wall_friction_angle;
+  return cos_delta / (1.0 - sin_phi) *
+         (cos_delta + std::sqrt(sin_phi * sin_phi - sin_delta * sin_delta)) *
+         std::exp(two_theta * std::tan(friction_angle));
+}
+
 }  // namespace sphwall

@@ -17,6 +17,14 @@ double rankine_ka(double friction_angle);
 double rankine_active_thrust(double unit_weight, double height, double friction_angle,
                              double cohesion);
 
+// Lancellotta's (2002, Géotechnique 52(8), 617–619) passive coefficient of the horizontal
+// thrust on a vertical wall with friction δ behind a level cohesionless backfill, from the
+// lower-bound stress field:
+//   K_p = [cos δ / (1 − sin φ)] [cos δ + √(sin²φ − sin²δ)] e^{2θ tan φ},
+//   2θ = asin(sin δ / sin φ) + δ,
+// Rankine's (1 + sin φ)/(1 − sin φ) at δ = 0. Needs 0 ≤ δ ≤ φ.
+double lancellotta_kp(double friction_angle, double wall_friction_angle);
+
 // Coulomb's K_a of a planar backfill at β above the horizontal behind a plane back at α to the
 // base (90°: vertical; less: leaning towards the toe, the soil overhanging it) with wall
 // friction δ:

@@ -248,5 +248,16 @@ TEST(TrialWedge, UniformSurchargeAddsKaQH) {
               (soil * h / 3.0 + load * h / 2.0) / (soil + load), 1e-6);
 }
 
+// Lancellotta 2002's passive coefficient of the horizontal thrust, against the values
+// physics §18 quotes from it (φ 30°: δ 15° → 4.29, δ 20° → 4.63) and Rankine's (1 + sin φ)/
+// (1 − sin φ) = 3 at δ = 0.
+TEST(LancellottaKp, MatchesThePapersValuesAndRankinesAtZeroWallFriction) {
+  const double deg = std::numbers::pi / 180.0;
+  EXPECT_NEAR(lancellotta_kp(30.0 * deg, 0.0), 3.0, 1e-12);
+  EXPECT_NEAR(lancellotta_kp(30.0 * deg, 15.0 * deg), 4.29, 0.005);
+  EXPECT_NEAR(lancellotta_kp(30.0 * deg, 20.0 * deg), 4.63, 0.005);
+  EXPECT_NEAR(lancellotta_kp(28.71 * deg, 0.0), 1.0 / rankine_ka(28.71 * deg), 1e-12);
+}
+
 }  // namespace
 }  // namespace sphwall
