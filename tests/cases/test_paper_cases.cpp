@@ -9,9 +9,10 @@
 // moves a few millimetres and comes to rest, its thrust nearer the at-rest state than the
 // active one; the lower the base friction the further it goes, μ = 0.1 sliding on with its
 // thrust at the active state; with sliding prevented, the narrower the base the more the wall
-// tilts. What they do not reproduce, and is not asserted: the magnitudes (measured at dx 0.2 m:
-// 10.8 mm, 108 mm and 3.9 m against 1.43, 0.21 and 2.59 mm; tilts 0.45°, 1.39° and a wall that
-// falls, against 2.70°, 3.59° and 4.61°; docs/validation.md, "The paper's regime").
+// tilts. What they do not reproduce, and is not asserted: the magnitudes (measured at dx 0.2 m,
+// the load advanced in equilibrium: 5.4 mm, 33 mm and 1.9 m against 1.43, 0.21 and 2.59 mm; tilts
+// 0.093°, 0.364° and 1.9° at 4 s, still tilting, against 2.70°, 3.59° and 4.61°;
+// docs/validation.md, "Advanced in equilibrium").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,7 +58,7 @@ bool slope_failed(const nlohmann::json& s) {
 
 // The paper: at 1 g with μ = 0.3 the wall does not translate (limit equilibrium: F_s = 5.17 under
 // the active thrust; at rest F_s0 = 0.945, so it moves in the settling second, before the gauges'
-// zero). Ours moves less than 0.001 H after the settling (measured 1.5 mm), does not tilt, and
+// zero). Ours moves less than 0.001 H after the settling (measured 0.001 mm), does not tilt, and
 // the slope stands.
 TEST(PaperCases, AtOneGTheWallHolds) {
   const auto s = run_paper_case("at_rest_1g");
@@ -79,9 +80,9 @@ double position_at_design_gravity(const nlohmann::json& s) {
 
 // The paper: with μ = 0.3 on the ramp the wall translates and comes to rest (1.43 mm, its velocity
 // back to zero 0.84 s after). The checks: it must move (F_s0 = 0.945 < 1) and can stop (F_s =
-// 1.61 at 3 g). Ours moves forward by less than 0.01 H (measured 10.8 mm), comes to rest before
-// the end of the run (measured from 3.17 s), and its thrust at 3 g lies nearer the at-rest state
-// than the active one (measured 0.78 of the way): the soil barely yields.
+// 1.61 at 3 g). Ours moves forward by less than 0.01 H (measured 5.4 mm), comes to rest before
+// the end of the run (measured from 2.34 s), and its thrust at 3 g lies nearer the at-rest state
+// than the active one (measured 0.89 of the way): the soil barely yields.
 TEST(PaperCases, TheCentrifugeWallMovesAndComesToRest) {
   const auto s = run_paper_case("ramp_3g");
   ASSERT_EQ(s["status"], "completed");
@@ -95,10 +96,10 @@ TEST(PaperCases, TheCentrifugeWallMovesAndComesToRest) {
 
 // The lower the base friction the further the wall goes, as the paper's μ = 0.1 wall goes further
 // than its μ = 0.3 one (2.59 > 1.43 mm); its μ = 0.2 figure (0.21 mm) falls outside its own trend
-// and the Coulomb base's, which ours follows (measured 10.8 < 108 mm < 3.9 m). μ = 0.2 (F_s 1.075
+// and the Coulomb base's, which ours follows (measured 5.4 < 33 mm < 1.9 m). μ = 0.2 (F_s 1.075
 // at 3 g, within the run's excess over the wedge's active thrust) is still moving at the end,
-// faster than μ = 0.3 (measured 17.7 against 0.57 mm/s); μ = 0.1 (F_s 0.537) slides on beyond
-// 0.1 H with its thrust at the active state (position −0.30). The checks' F_s = μ (G + E_v)/E_h
+// faster than μ = 0.3 (measured 0.24 against 0.0001 mm/s); μ = 0.1 (F_s 0.537) slides on beyond
+// 0.1 H with its thrust at the active state (position −0.32). The checks' F_s = μ (G + E_v)/E_h
 // (§19) scales with μ, and the overturning factor does not depend on it.
 TEST(PaperCases, DisplacementGrowsAsBaseFrictionDrops) {
   const auto mu030 = run_paper_case("ramp_3g");
@@ -127,9 +128,10 @@ TEST(PaperCases, DisplacementGrowsAsBaseFrictionDrops) {
 
 // With sliding prevented the wall leans forward, the more the narrower its base, as the paper's
 // 2.70° < 3.59° < 4.61°. The checks (reference wall b = 2.6 m): F_t = 2.37, 1.89, 1.46, 1.09
-// under the active thrust at 3 g, 1.14, 0.909, 0.704, 0.526 at rest. Measured at dx 0.2 m: 0.16°,
-// 0.45° and 1.39° at 6 s for b, 0.9 b and 0.8 b, and 0.7 b, run to 4 s, already 5.6° (it falls
-// over by 6 s: its margin 1.09 lies within the run's excess over the wedge's thrust).
+// under the active thrust at 3 g, 1.14, 0.909, 0.704, 0.526 at rest. Measured at dx 0.2 m, the
+// load advanced in equilibrium: 0.046°, 0.093° and 0.364° at 6 s for b, 0.9 b and 0.8 b, and
+// 0.7 b, run to 4 s, 1.9° and still moving (its margin 1.09 lies within the run's excess over
+// the wedge's thrust).
 TEST(PaperCases, TiltGrowsAsTheBaseNarrows) {
   double previous_tilt = -1.0;
   double previous_ft = 1e30;
