@@ -1,10 +1,8 @@
 #include "report/case_report.hpp"
 
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include <chrono>
 #include <stdexcept>
 
 #include "config/parameters.hpp"
@@ -23,7 +21,6 @@
 #include "report/study_section.hpp"
 #include "report/templates.hpp"
 #include "report/verdict_section.hpp"
-#include "version.hpp"
 
 namespace sphwall::report {
 
@@ -36,10 +33,6 @@ namespace {
 std::string with_study(const std::string& outcome, const fs::path& run_folder) {
   const std::string study = study_headline(run_folder);
   return study.empty() ? outcome : outcome + " " + study;
-}
-
-std::string utc_now() {
-  return fmt::format("{:%Y-%m-%d %H:%M} UTC", fmt::gmtime(std::chrono::system_clock::now()));
 }
 
 // "frames/key_panel.png", relative to the run folder.
@@ -113,10 +106,6 @@ fs::path write_case_report(const fs::path& run_folder, const std::optional<Paren
   const std::string status = text_at(summary, keys::kStatus, "unknown");
 
   mstch::map page{
-      {"version", std::string(kVersion)},
-      {"git_sha", std::string(kGitSha)},
-      {"generated", utc_now()},
-      {"stylesheet", std::string(contract::kStylesheet)},
       {"title", text_at(summary, keys::kTitle, run_folder.filename().string())},
       {"description", resolved["description"].value_or(std::string())},
       {"scene", text_at(summary, keys::kScene)},

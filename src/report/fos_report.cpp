@@ -1,10 +1,8 @@
 #include "report/fos_report.hpp"
 
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 
 #include "contract/run_folder.hpp"
@@ -21,7 +19,6 @@
 #include "report/number_cell.hpp"
 #include "report/soil_strength_text.hpp"
 #include "report/templates.hpp"
-#include "version.hpp"
 
 namespace sphwall::report {
 
@@ -438,11 +435,6 @@ fs::path write_fos_report(const fs::path& folder) {
                               {"text", fmt::format("{} in {} rounds", trials.size(), rounds)}});
   }
   mstch::map page{
-      {"version", std::string(kVersion)},
-      {"git_sha", std::string(kGitSha)},
-      {"generated",
-       fmt::format("{:%Y-%m-%d %H:%M} UTC", fmt::gmtime(std::chrono::system_clock::now()))},
-      {"stylesheet", std::string(contract::kStylesheet)},
       {"title", title},
       {"scene", fs::path(scene).filename().string()},
       {"trial_count", std::to_string(trials.size())},

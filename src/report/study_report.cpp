@@ -1,10 +1,8 @@
 #include "report/study_report.hpp"
 
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 
 #include "contract/run_folder.hpp"
 #include "contract/study_manifest_keys.hpp"
@@ -15,7 +13,6 @@
 #include "report/number_cell.hpp"
 #include "report/templates.hpp"
 #include "report/uncertainty_section.hpp"
-#include "version.hpp"
 
 namespace sphwall::report {
 
@@ -201,11 +198,6 @@ fs::path write_study_report(const fs::path& folder) {
   }
   const mstch::array plots = figures(study, folder);
   mstch::map page{
-      {"version", std::string(kVersion)},
-      {"git_sha", std::string(kGitSha)},
-      {"generated",
-       fmt::format("{:%Y-%m-%d %H:%M} UTC", fmt::gmtime(std::chrono::system_clock::now()))},
-      {"stylesheet", std::string(contract::kStylesheet)},
       {"title", title_of(study, folder)},
       {"kind", kind},
       {"scene", fs::path(study.value("scene", std::string())).filename().string()},

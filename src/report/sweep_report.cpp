@@ -1,9 +1,7 @@
 #include "report/sweep_report.hpp"
 
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 
-#include <chrono>
 #include <stdexcept>
 
 #include "contract/run_folder.hpp"
@@ -16,7 +14,6 @@
 #include "report/sweep_plots.hpp"
 #include "report/templates.hpp"
 #include "config/parameters.hpp"
-#include "version.hpp"
 
 namespace sphwall::report {
 
@@ -245,11 +242,6 @@ fs::path write_sweep_report(const fs::path& folder) {
   }
 
   mstch::map page{
-      {"version", std::string(kVersion)},
-      {"git_sha", std::string(kGitSha)},
-      {"generated", fmt::format("{:%Y-%m-%d %H:%M} UTC",
-                                fmt::gmtime(std::chrono::system_clock::now()))},
-      {"stylesheet", std::string(contract::kStylesheet)},
       {"title", title},
       {"description", manifest.value("description", std::string())},
       {"sweep_file", fs::path(manifest.value("sweep_file", std::string())).filename().string()},

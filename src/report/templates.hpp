@@ -20,7 +20,8 @@ const std::string& template_text(const std::string& name);
 std::string render_page(const std::string& page, const mstch::map& context);
 
 // Writes folder/report.html rendered from `page` with `context`, and the stylesheet beside it
-// (each atomically); returns the page's path.
+// (each atomically); returns the page's path. It adds what every page shows of itself:
+// "version", "git_sha" (of this build), "generated" (UTC) and "stylesheet".
 std::filesystem::path write_report_page(const std::filesystem::path& folder,
                                         const std::string& page, const mstch::map& context);
 
