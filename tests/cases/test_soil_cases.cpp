@@ -3,6 +3,8 @@
 // stands or fails with its cohesion.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "contract/run_folder.hpp"
 #include "run_command.hpp"
 #include "summary_file.hpp"
@@ -189,6 +191,41 @@ TEST(WallOnSoil, ItsBaseTakesTheBaseFrictionAndTheGroundYieldsUnderIt) {
   EXPECT_GT(rough[keys::kWall][keys::wall::kFinalTilt].get<double>(), 1.0);
   EXPECT_LT(rough[keys::kDesignChecks][contract::summary::design::kBearing]
                  [contract::summary::design::bearing::kFactor].get<double>(), 1.0);
+}
+
+// A rigid block the whole width of an elastic layer between smooth walls
+// (tests/scenes/block_on_elastic_layer.toml): its base rests on the soil through the soil–wall
+// contact, and its weight compresses the layer one-dimensionally, so it settles by
+// s = q D / M (constrained modulus M = E (1 − ν) / ((1 + ν)(1 − 2ν)); Lambe & Whitman 1969,
+// ch. 8): q = 2400 × 9.81 × 1.0 = 23.54 kPa, D = 1 m, E = 5 MPa, ν = 0.3, M = 6.731 MPa,
+// s = 3.498 mm. Measured: 4.036 / 3.729 / 3.618 mm at dx 0.1 / 0.05 / 0.025 m (+15.4 / +6.6 /
+// +3.4 %: the contact's compliance, first order in dx), their Richardson extrapolate over the
+// finest two 3.507 mm. Bounds: within 10 % at dx 0.05 m; the error at least 1.6 × smaller than
+// at 0.1 m (an order near 1); the extrapolate of the two runs here (3.422 mm) within 5 %; each
+// run's quasi-static stage ends with its unbalanced-force ratio below 1e-3.
+TEST(WallOnSoil, ABlockOnAnElasticLayerSettlesByTheConstrainedModulus) {
+  const auto file = testing::source_dir() / "tests" / "scenes" / "block_on_elastic_layer.toml";
+  constexpr double kYoung = 5.0e6, kPoisson = 0.3, kDepth = 1.0;
+  constexpr double kPressure = 2400.0 * 9.81 * 1.0;
+  constexpr double kModulus = kYoung * (1.0 - kPoisson) / ((1.0 + kPoisson) * (1.0 - 2.0 * kPoisson));
+  constexpr double kSettlement = kPressure * kDepth / kModulus;  // 3.498e-3 m
+  auto settle = [&](const std::string& dx) {
+    const auto out = testing::scratch_dir("block_on_elastic_layer_" + dx);
+    const auto result = run_sphwall("run " + file.string() + " -o " + out.string() +
+                                    " --quiet --set sph.dx=" + dx);
+    EXPECT_EQ(result.exit_code, contract::kOk) << result.output;
+    const auto summary = read_summary(out);
+    const auto& stages = summary[keys::kStages];
+    EXPECT_FALSE(stages.empty());
+    if (!stages.empty()) {
+      EXPECT_LT(stages.back()[keys::stage::kEndRatio].get<double>(), 1e-3) << dx;
+    }
+    return -summary[keys::kWall][keys::wall::kFinalDisplacementY].get<double>();
+  };
+  const double coarse = settle("0.1"), fine = settle("0.05");
+  EXPECT_NEAR(fine, kSettlement, 0.10 * kSettlement);
+  EXPECT_GT(std::abs(coarse - kSettlement), 1.6 * std::abs(fine - kSettlement));
+  EXPECT_NEAR(2.0 * fine - coarse, kSettlement, 0.05 * kSettlement);
 }
 
 }  // namespace
