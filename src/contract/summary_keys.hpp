@@ -127,6 +127,7 @@ inline constexpr char kDampingRatio[] = "damping_ratio";
 inline constexpr char kFrequency[] = "frequency";
 }  // namespace damping
 inline constexpr char kRatioTarget[] = "ratio_target";
+inline constexpr char kMassScale[] = "mass_scale";  // β of a quasi-static stage (eq. 15a.4)
 inline constexpr char kEndTime[] = "end_time";  // the series row that closes the stage
 inline constexpr char kEndKineticEnergy[] = "end_kinetic_energy";
 inline constexpr char kEndRatio[] = "end_unbalanced_force_ratio";

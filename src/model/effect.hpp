@@ -136,6 +136,15 @@ class HoldsTime {
   virtual bool holds_time() const = 0;
 };
 
+// Mass scaling of a quasi-static stage (docs/method.md §15a, eq. 15a.4): the soil's inertia is
+// β times its mass at `time` (its accelerations already divided by β), so its Courant limit is
+// √β times the unscaled one. Asked by the time step.
+class ScalesInertia {
+ public:
+  virtual ~ScalesInertia() = default;
+  virtual double soil_inertia(double time) const = 0;
+};
+
 // State carried from step to step, for checkpoints; per-soil-particle state is permuted when
 // the solver reorders the soil (slot k then holds the particle that was at order[k]).
 class CarriesState {

@@ -60,6 +60,7 @@ nlohmann::json quasi_static_stages(const Scene& scene, const LocalDamping& dampi
                          {{st::damping::kKind, st::damping::kLocal},
                           {st::damping::kFactor, rule.factor}}},
                         {st::kRatioTarget, damping.ratio_target()},
+                        {st::kMassScale, rule.inertia},
                         {st::kAdvance, in_equilibrium ? st::advance::kEquilibrium
                                                       : st::advance::kSchedule}};
     if (in_equilibrium) {

@@ -125,8 +125,8 @@ ParticleScan kick_and_scan(ParticleSet& p, double half_dt, const ScanLimits* lim
   return scan(p, limits, [&](std::size_t i) { p.velocity[i] += half_dt * p.acceleration[i]; });
 }
 
-double stable_time_step(const ParticleScan& scan, double h, double cfl) {
-  double dt = courant_time_step(cfl, h, scan.max_sound_speed + scan.max_speed);
+double stable_time_step(const ParticleScan& scan, double h, double cfl, double inertia) {
+  double dt = courant_time_step(cfl, h, scan.max_sound_speed / std::sqrt(inertia) + scan.max_speed);
   if (scan.max_acceleration > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / scan.max_acceleration));
   return dt;
 }

@@ -40,6 +40,7 @@ ParticleScan scan_particles(const ParticleSet& particles, const ScanLimits* limi
 // pass as the scan: each particle is kicked, then scanned.
 ParticleScan kick_and_scan(ParticleSet& particles, double half_dt, const ScanLimits* limits);
 
-double stable_time_step(const ParticleScan& scan, double h, double cfl);
+// `inertia`: β of mass scaling (docs/method.md eq. 15a.4), the waves √β slower.
+double stable_time_step(const ParticleScan& scan, double h, double cfl, double inertia = 1.0);
 
 }  // namespace sphwall

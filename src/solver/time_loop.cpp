@@ -56,6 +56,7 @@ TimeLoop::TimeLoop(ParticleSet& particles, std::vector<std::unique_ptr<Material>
     predicts_velocity_ = predicts_velocity_ || capabilities_.back().reads_predicted_velocity;
     if (auto* a = dynamic_cast<AdjustsMaterials*>(e.effect.get())) material_adjusters_.push_back(a);
     if (auto* h = dynamic_cast<const HoldsTime*>(e.effect.get())) time_holders_.push_back(h);
+    if (auto* s = dynamic_cast<const ScalesInertia*>(e.effect.get())) inertia_scalers_.push_back(s);
   }
   check_write_order();
   for (std::size_t k = 0; k < effects_.size(); ++k) {
@@ -273,7 +274,9 @@ void TimeLoop::refresh_prepare_and_rates(StepContext& ctx, const ParticleUpdate&
 // The soil's limits are +infinity without soil (no signal speed, no acceleration); an effect
 // that gives no positive limit is a programming error, not a numerical failure of the run.
 double TimeLoop::stable_step(const StepContext& ctx) const {
-  double dt = stable_time_step(scan_, kernel_->smoothing_length(), cfl_);
+  double inertia = 1.0;  // eq. 15a.4
+  for (const ScalesInertia* s : inertia_scalers_) inertia *= s->soil_inertia(ctx.time);
+  double dt = stable_time_step(scan_, kernel_->smoothing_length(), cfl_, inertia);
   for (const auto& e : effects_) {
     const double limit = e.effect->max_time_step(ctx);
     if (!(limit > 0.0)) {

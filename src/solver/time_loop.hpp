@@ -104,6 +104,7 @@ class TimeLoop {
   std::vector<Capabilities> capabilities_;  // of effects_, asked once
   std::vector<AdjustsMaterials*> material_adjusters_;  // the effects_ that adjust materials
   std::vector<const HoldsTime*> time_holders_;          // the effects_ that can hold the clock
+  std::vector<const ScalesInertia*> inertia_scalers_;   // the effects_ that scale the soil's inertia
   std::unique_ptr<Kernel> kernel_;
   VerletNeighbourSearch search_;
   NeighbourLists neighbours_;

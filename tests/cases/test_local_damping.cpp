@@ -7,7 +7,8 @@
 //   - gravity doubled in one step and held reaches the state a slow ramp reaches: the top's
 //     elastic settlement ρ g H²/(2M) at 2 g;
 //   - advanced in equilibrium (eq. 15a.3), a load doubled within 20 ms rises through balanced
-//     states, and ends where the schedule's rate ends it.
+//     states, and ends where the schedule's rate ends it;
+//   - mass scaling leaves an equilibrium where it was.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -188,6 +189,28 @@ TEST(LocalDamping, AStateThatCannotBalanceIsLetGoOnceAndTheRunGoesOn) {
   EXPECT_NEAR(stage[keys::stage::kHeldTime].get<double>(), 0.05, 1e-4);
   EXPECT_GT(stage[keys::stage::kEndRatio].get<double>(), 0.1);
   EXPECT_NEAR(stage[keys::stage::kEndTime].get<double>(), 1.0, 1e-9);
+}
+
+// Mass scaling (eq. 15a.4): a rigid block released onto an elastic layer
+// (tests/scenes/block_on_elastic_layer.toml) settles to the equilibrium q D / M, which no inertia
+// changes; with β = 4 every period, and the stable step with it, is √β = 2 times longer, so
+// over twice the simulated time the stage takes the same number of steps. Measured: 3.72920 /
+// 3.72918 mm in 3,061 steps each, R 3.1e-7 / 1.3e-7 at the end.
+TEST(LocalDamping, MassScalingLeavesTheEquilibriumWhereItWasAndLengthensTheStepByRootBeta) {
+  const fs::path layer = testing::source_dir() / "tests" / "scenes" / "block_on_elastic_layer.toml";
+  const auto plain = testing::run_to_summary(layer, "layer_unscaled", "");
+  const auto scaled = testing::run_to_summary(
+      layer, "layer_mass_scaled",
+      "--set local_damping.mass_scale=4 --set time.end=3.0 --set local_damping.until=3.0");
+  const double s1 = plain[keys::kWall][keys::wall::kFinalDisplacementY].get<double>();
+  const double s4 = scaled[keys::kWall][keys::wall::kFinalDisplacementY].get<double>();
+  EXPECT_NEAR(s4, s1, 1e-3 * std::abs(s1));
+  const double steps1 = plain[keys::kSteps].get<double>();
+  const double steps4 = scaled[keys::kSteps].get<double>();
+  EXPECT_NEAR(steps4, steps1, 0.05 * steps1);
+  const auto& stage = scaled[keys::kStages].back();
+  EXPECT_EQ(stage[keys::stage::kMassScale].get<double>(), 4.0);
+  EXPECT_LT(stage[keys::stage::kEndRatio].get<double>(), 1e-3);
 }
 
 }  // namespace

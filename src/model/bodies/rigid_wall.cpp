@@ -146,6 +146,10 @@ void RigidWall::kick(StepContext& ctx, double half_dt) {
     body_.force.x() = local_damping_.damped(body_.force.x(), body_.velocity.x());
     body_.force.y() = local_damping_.damped(body_.force.y(), body_.velocity.y());
     body_.torque = local_damping_.damped(body_.torque, body_.angular_velocity);
+    // eq. 15a.4: the stage's inertia β M and β I, the same damped force for both kicks.
+    const double inverse_inertia = 1.0 / local_damping_.inertia_at(ctx.time);
+    body_.force *= inverse_inertia;
+    body_.torque *= inverse_inertia;
   }
   body_.kick(half_dt);
   if (!closing_kick_) return;

@@ -5,6 +5,7 @@
 // carries the soil's pressure.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -65,8 +66,11 @@ class RigidWall final : public Effect,
   // each degree of freedom while the rule is active, once they are complete (the closing kick).
   void damp_locally(LocalDampingRule rule) { local_damping_ = rule; }
   // 20 steps a period of its contact springs (outline_contact.hpp): a bound only without soil,
-  // whose step is otherwise 40 steps a period (docs/method.md §17).
-  double max_time_step(const StepContext&) const override { return contact_period_ / 20.0; }
+  // whose step is otherwise 40 steps a period (docs/method.md §17). With mass scaling the
+  // period is √β times longer (eq. 15a.4).
+  double max_time_step(const StepContext& ctx) const override {
+    return contact_period_ * std::sqrt(local_damping_.inertia_at(ctx.time)) / 20.0;
+  }
   std::vector<SeriesColumn> series_columns() const override;
   void append_series(std::vector<double>& row) const override;
   // Penetration: a soil particle inside the wall, or a vertex of the wall inside a fixed

@@ -62,6 +62,7 @@ void LocalDamping::forces(StepContext& ctx) {
   block_max_.assign(blocks, 0.0);
   const double g = gravity_ ? gravity_->at(ctx.time) : 0.0;
   const bool damp = rule_.active(ctx.time);
+  const double inverse_inertia = 1.0 / rule_.inertia_at(ctx.time);  // eq. 15a.4
   for_each_block(n, kSumBlock, [&](std::size_t begin, std::size_t end) {
     double force = 0.0, weight = 0.0, largest = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
@@ -74,6 +75,7 @@ void LocalDamping::forces(StepContext& ctx) {
         // eq. 15a.1 per component, v at the step's middle (the leapfrog's v^{n+½})
         a.x() = rule_.damped(a.x(), p.velocity[i].x());
         a.y() = rule_.damped(a.y(), p.velocity[i].y());
+        if (inverse_inertia != 1.0) a *= inverse_inertia;
       }
     }
     const std::size_t b = begin / kSumBlock;
@@ -128,6 +130,9 @@ void declare(Declarations& d) {
         "how the stage's load advances: schedule (with the run's time) or equilibrium (the time, "
         "and every schedule of load with it, held while R > ratio_target; eq. 15a.3)")
       .choices = {"schedule", "equilibrium"};
+  d.real("mass_scale", "-", "1.0", {1.0, 1e6},
+         "β of mass scaling in the stage: the soil's and free walls' inertia β × their mass, "
+         "never their weight; the step grows by √β (eq. 15a.4; 1: none)");
   d.real("hold_limit", "s", "1.0", {0.0, 1e6, true},
          "with advance = \"equilibrium\": a hold that lasts this long in step time is let go "
          "(and counted in summary.json's stages)");
@@ -141,7 +146,8 @@ std::optional<std::string> implied(const Scene& scene) {
 
 std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reason) {
   const Section s = ctx.scene.section("local_damping");
-  const LocalDampingRule rule{s.real("factor"), s.real("from"), s.real("until")};
+  const LocalDampingRule rule{s.real("factor"), s.real("from"), s.real("until"),
+                              s.real("mass_scale")};
   std::optional<GravitySchedule> gravity;
   if (const auto* g = ctx.find<Gravity>()) gravity = g->schedule();
   // The walls are damped by the same rule, on their own degrees of freedom, in their closing

@@ -11,6 +11,10 @@
 // the load rises only through states within the target of equilibrium; a hold that lasts
 // `hold_limit` of step time is let go, and counted, and the load then follows the schedule
 // until R is back within the target.
+// With mass scaling (mass_scale = β > 1, eq. 15a.4) the inertia of the soil and of every free
+// wall is β times its mass in the stage, never its weight: each acceleration, once damped, is
+// divided by β, and the stable step grows by √β. An equilibrium does not depend on β; only
+// how the load's rise is followed does.
 #pragma once
 
 #include <optional>
@@ -47,6 +51,7 @@ struct UnbalancedForce {
 class LocalDamping final : public Effect,
                            public WritesSeries,
                            public HoldsTime,
+                           public ScalesInertia,
                            public CarriesState {
  public:
   LocalDamping(LocalDampingRule rule, double ratio_target, LoadAdvance advance, double hold_limit,
@@ -60,6 +65,7 @@ class LocalDamping final : public Effect,
   void append_series(std::vector<double>& row) const override;
   // eq. 15a.3: hold the clock while the stage is on and the last step's R exceeds the target.
   bool holds_time() const override;
+  double soil_inertia(double time) const override { return rule_.inertia_at(time); }
   void save_state(EffectState& out) const override;
   void restore_state(const EffectState& in) override;
 

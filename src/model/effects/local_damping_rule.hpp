@@ -14,8 +14,13 @@ struct LocalDampingRule {
   double factor = 0.0;  // α, 0 ≤ α < 1
   double from = 0.0;    // it acts while from ≤ t < until, s
   double until = 0.0;
+  // β of mass scaling (eq. 15a.4): the inertia of every damped degree of freedom is β times its
+  // mass while the rule is active, never its weight; 1: none.
+  double inertia = 1.0;
 
   bool active(double time) const { return factor > 0.0 && time >= from && time < until; }
+  // β at `time`: the rule's while it is active, else 1.
+  double inertia_at(double time) const { return active(time) ? inertia : 1.0; }
   // The damped value of one component f of an unbalanced force (or acceleration) on a degree
   // of freedom moving at v (eq. 15a.1).
   double damped(double f, double v) const {
