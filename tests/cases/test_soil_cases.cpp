@@ -202,7 +202,8 @@ TEST(WallOnSoil, ItsBaseTakesTheBaseFrictionAndTheGroundYieldsUnderIt) {
 // +3.4 %: the contact's compliance, first order in dx), their Richardson extrapolate over the
 // finest two 3.507 mm. Bounds: within 10 % at dx 0.05 m; the error at least 1.6 × smaller than
 // at 0.1 m (an order near 1); the extrapolate of the two runs here (3.422 mm) within 5 %; each
-// run's quasi-static stage ends with its unbalanced-force ratio below 1e-3.
+// run's quasi-static stage ends with its unbalanced-force ratio below 1e-3. The base carries
+// the block's weight (47.09 kN/m: statics), and its contact state says it stands on its base.
 TEST(WallOnSoil, ABlockOnAnElasticLayerSettlesByTheConstrainedModulus) {
   const auto file = testing::source_dir() / "tests" / "scenes" / "block_on_elastic_layer.toml";
   constexpr double kYoung = 5.0e6, kPoisson = 0.3, kDepth = 1.0;
@@ -220,6 +221,13 @@ TEST(WallOnSoil, ABlockOnAnElasticLayerSettlesByTheConstrainedModulus) {
     if (!stages.empty()) {
       EXPECT_LT(stages.back()[keys::stage::kEndRatio].get<double>(), 1e-3) << dx;
     }
+    const auto& wall = summary[keys::kWall];
+    const double weight = wall[keys::wall::kMass].get<double>() * 9.81;
+    EXPECT_NEAR(wall[keys::wall::kFinalBaseNormal].get<double>(), weight, 0.01 * weight) << dx;
+    const int state = wall[keys::wall::kFinalContactState][keys::wall::contact::kCode].get<int>();
+    EXPECT_TRUE(state == static_cast<int>(contract::WallContactState::BaseSticking) ||
+                state == static_cast<int>(contract::WallContactState::BaseSliding))
+        << dx << ": " << wall[keys::wall::kFinalContactState].dump();
     return -summary[keys::kWall][keys::wall::kFinalDisplacementY].get<double>();
   };
   const double coarse = settle("0.1"), fine = settle("0.05");

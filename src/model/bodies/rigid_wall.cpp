@@ -197,16 +197,22 @@ WallSnapshot RigidWall::snapshot() const {
   s.tilt_deg = -(body_.angle - initial_angle_) * 180.0 / std::numbers::pi;
   s.velocity = body_.velocity;
   s.angular_velocity = body_.angular_velocity;
-  s.thrust = load_.force;
-  s.thrust_height =
-      std::abs(load_.force.x()) > 0.0 ? load_.horizontal_moment / load_.force.x() : 0.0;
+  // The thrust is the retained soil's: on a soil foundation the base's share is the base's.
+  const BaseLoad& base = load_.base;
+  s.thrust = load_.force - base.force;
+  const double moment = load_.horizontal_moment - base.horizontal_moment;
+  s.thrust_height = std::abs(s.thrust.x()) > 0.0 ? moment / s.thrust.x() : 0.0;
   const bool held = body_.motion == WallMotion::Fixed;
-  s.base_normal = held ? held_reaction_.y() : contact_result_.normal;
-  s.base_friction = held ? held_reaction_.x() : contact_result_.friction;
+  s.base_normal = (held ? held_reaction_.y() : contact_result_.normal) + base.normal;
+  s.base_friction =
+      (held ? held_reaction_.x() : contact_result_.friction) + base.shear;
   s.gravity = gravity_ ? gravity_->at(time_) : 0.0;
   s.lowest_y = std::numeric_limits<double>::infinity();
   for (const Vec2& v : outline()) s.lowest_y = std::min(s.lowest_y, v.y());
-  s.contact_state = classify_contact(contact_result_);
+  // How the wall stands: on the fixed boundaries its vertices touch, or on a foundation when
+  // that carries more of it.
+  s.contact_state = base.normal > contact_result_.normal ? classify_soil_base(base)
+                                                         : classify_contact(contact_result_);
   return s;
 }
 

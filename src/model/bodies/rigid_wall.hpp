@@ -30,10 +30,10 @@ struct WallSnapshot {
   double tilt_deg;    // positive when the wall leans forward, away from the soil
   Vec2 velocity;
   double angular_velocity;
-  Vec2 thrust;           // the soil's resultant load on the wall, N/m
+  Vec2 thrust;           // the retained soil's resultant load on the wall (not its base's), N/m
   double thrust_height;  // point of action of its horizontal part above the base, m
-  double base_normal;    // Σ f_n of the contact with the fixed boundaries, N/m
-  double base_friction;  // Σ f_t, N/m
+  double base_normal;    // Σ f_n of the contact with the fixed boundaries and a foundation, N/m
+  double base_friction;  // Σ f_t, N/m (the x component on a level base)
   double gravity;        // m/s²
   double lowest_y;       // height of the lowest vertex, m
   contract::WallContactState contact_state;

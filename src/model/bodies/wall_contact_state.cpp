@@ -30,4 +30,13 @@ contract::WallContactState classify_contact(const OutlineContactResult& contact)
   }
 }
 
+contract::WallContactState classify_soil_base(const BaseLoad& base) {
+  using S = contract::WallContactState;
+  if (!(base.normal > 0.0)) return S::None;
+  constexpr double kLifted = 0.01;  // share of the normal load
+  if (base.heel_normal < kLifted * base.normal) return S::HeelLifted;
+  if (base.toe_normal < kLifted * base.normal) return S::ToeLifted;
+  return base.sliding_normal > 0.5 * base.normal ? S::BaseSliding : S::BaseSticking;
+}
+
 }  // namespace sphwall

@@ -26,6 +26,11 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
   force_.assign(n, Vec2::Zero());
   torque_.assign(n, 0.0);
   moment_.assign(n, 0.0);
+  base_position_.assign(n, -1.0);
+  base_normal_load_.assign(n, 0.0);
+  base_sliding_.assign(n, 0);
+  const Vec2 heel = outline[0], along = outline[1] - outline[0];
+  const double base_length2 = along.squaredNorm();
   auto take = [&](std::size_t i, const Vec2& at, const Vec2& on_wall) {
     force_[i] += on_wall;
     torque_[i] += cross(at - body.position, on_wall);
@@ -55,6 +60,10 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
         penalty_force(p.mass[i], signed_distance, normal, contact_distance_, ctx.stable_dt);
     const double normal_load = (on_soil + contact).dot(normal);
     const Face& face = edge.edge == 0 ? base_ : faces_;
+    // Bearing on the base: beyond its line, between heel and toe (a foundation's particle).
+    const double along_base = (p.position[i] - heel).dot(along) / base_length2;
+    const bool bears_on_base = edge.edge == 0 && signed_distance > 0.0 && along_base >= 0.0 &&
+                               along_base <= 1.0;
     const bool resists_shear = face.friction > 0.0 || face.shear_capacity > 0.0;
     if (resists_shear && normal_load > 0.0 && ctx.stable_dt > 0.0) {
       // docs/method.md §13, part 3: the shear that would stop the sliding within the step,
@@ -68,7 +77,13 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
         const double strength = face.friction * normal_load + face.shear_capacity;
         const double magnitude = std::min(strength, p.mass[i] * needed);
         contact -= magnitude * tangential / needed;
+        if (bears_on_base) base_sliding_[i] = magnitude >= strength;
       }
+    }
+    if (bears_on_base) {
+      if (!resists_shear) base_sliding_[i] = 1;  // a smooth base takes no shear: it slides
+      base_position_[i] = along_base;
+      base_normal_load_[i] = normal_load;
     }
     p.acceleration[i] += contact / p.mass[i];
     take(i, edge.nearest, -contact);
@@ -78,6 +93,21 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
     load.force += force_[i];
     load.torque += torque_[i];
     load.horizontal_moment += moment_[i];
+    if (base_position_[i] < 0.0) continue;
+    BaseLoad& b = load.base;
+    b.force += force_[i];
+    b.horizontal_moment += moment_[i];
+    const double pressing = std::max(0.0, base_normal_load_[i]);
+    if (base_position_[i] <= 0.25) b.heel_normal += pressing;
+    if (base_position_[i] >= 0.75) b.toe_normal += pressing;
+    if (base_sliding_[i]) b.sliding_normal += pressing;
+  }
+  // The base's outward normal points into the foundation; the soil presses the wall against it.
+  if (base_length2 > 0.0) {
+    const Vec2 tangent = along / std::sqrt(base_length2);
+    const Vec2 outward(tangent.y(), -tangent.x());
+    load.base.normal = -load.base.force.dot(outward);
+    load.base.shear = load.base.force.dot(tangent);
   }
   return load;
 }

@@ -21,11 +21,25 @@
 
 namespace sphwall {
 
+// The share of the soil's load that a soil foundation puts on the wall's base: the loads of the
+// particles below the base's line (outside the wall across its first edge, heel to toe, and
+// between the two), which only a wall standing on soil has (docs/method.md §13).
+struct BaseLoad {
+  Vec2 force = Vec2::Zero();      // on the wall, N/m
+  double normal = 0.0;            // its part along the base's inward normal (pressing), N/m
+  double shear = 0.0;             // its part along the base from heel to toe, N/m
+  double heel_normal = 0.0;       // the normal load of the base's quarter at the heel, N/m
+  double toe_normal = 0.0;        // and of its quarter at the toe, N/m
+  double sliding_normal = 0.0;    // the normal load of particles whose shear is at its bound
+  double horizontal_moment = 0.0;  // its share of WallLoad::horizontal_moment
+};
+
 struct WallLoad {
   Vec2 force = Vec2::Zero();  // on the wall, N/m
   double torque = 0.0;        // about the wall's centre of mass, N
   // Σ (y − y_ref) F_x of the load's horizontal parts: its point of action is y_ref + this/F_x.
   double horizontal_moment = 0.0;
+  BaseLoad base;              // the part of all this that the foundation puts on the base
 };
 
 // The penalty push on a soil particle of mass `mass` at signed distance `signed_distance` (m,
@@ -59,6 +73,10 @@ class WallSoilInteraction {
   double contact_distance_;
   std::vector<Vec2> force_;  // per soil particle, on the wall
   std::vector<double> torque_, moment_;
+  // Per soil particle: where along the base (0 heel, 1 toe) it bears on it, −1 when it does
+  // not; its normal load on the wall there, and whether its shear is at the bound.
+  std::vector<double> base_position_, base_normal_load_;
+  std::vector<char> base_sliding_;
 };
 
 }  // namespace sphwall
