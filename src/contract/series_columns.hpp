@@ -48,9 +48,9 @@ inline constexpr char kHeldTime[] = "held_time";
 struct WallColumns {
   std::string dx, dy, tilt;                // displacement of the centre of mass, m; tilt, deg
   std::string vx, vy, omega;               // velocity, m/s; angular velocity, rad/s
-  std::string thrust_x, thrust_y;          // the soil's load, N/m
+  std::string thrust_x, thrust_y;          // the retained soil's load (not a foundation's), N/m
   std::string thrust_height;               // its point of action above the base, m
-  std::string base_normal, base_friction;  // the base contact's forces, N/m
+  std::string base_normal, base_friction;  // the base's forces: rigid ground and foundation, N/m
   std::string lowest_y;                    // world height of the wall polygon's lowest vertex, m
   std::string contact_state;  // which vertices touch the ground: a WallContactState code
 

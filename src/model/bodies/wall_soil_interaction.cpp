@@ -26,9 +26,7 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
   force_.assign(n, Vec2::Zero());
   torque_.assign(n, 0.0);
   moment_.assign(n, 0.0);
-  base_position_.assign(n, -1.0);
-  base_normal_load_.assign(n, 0.0);
-  base_sliding_.assign(n, 0);
+  bearing_.assign(n, Bearing{});
   const Vec2 heel = outline[0], along = outline[1] - outline[0];
   const double base_length2 = along.squaredNorm();
   auto take = [&](std::size_t i, const Vec2& at, const Vec2& on_wall) {
@@ -77,13 +75,14 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
         const double strength = face.friction * normal_load + face.shear_capacity;
         const double magnitude = std::min(strength, p.mass[i] * needed);
         contact -= magnitude * tangential / needed;
-        if (bears_on_base) base_sliding_[i] = magnitude >= strength;
+        if (bears_on_base) bearing_[i].sliding = magnitude >= strength;
       }
     }
     if (bears_on_base) {
-      if (!resists_shear) base_sliding_[i] = 1;  // a smooth base takes no shear: it slides
-      base_position_[i] = along_base;
-      base_normal_load_[i] = normal_load;
+      Bearing& b = bearing_[i];
+      if (!resists_shear) b.sliding = true;  // a smooth base takes no shear: it slides
+      b.position = along_base;
+      b.normal_load = normal_load;
     }
     p.acceleration[i] += contact / p.mass[i];
     take(i, edge.nearest, -contact);
@@ -93,14 +92,15 @@ WallLoad WallSoilInteraction::apply(StepContext& ctx, const RigidBody& body,
     load.force += force_[i];
     load.torque += torque_[i];
     load.horizontal_moment += moment_[i];
-    if (base_position_[i] < 0.0) continue;
+    const Bearing& bearing = bearing_[i];
+    if (bearing.position < 0.0) continue;
     BaseLoad& b = load.base;
     b.force += force_[i];
     b.horizontal_moment += moment_[i];
-    const double pressing = std::max(0.0, base_normal_load_[i]);
-    if (base_position_[i] <= 0.25) b.heel_normal += pressing;
-    if (base_position_[i] >= 0.75) b.toe_normal += pressing;
-    if (base_sliding_[i]) b.sliding_normal += pressing;
+    const double pressing = std::max(0.0, bearing.normal_load);
+    if (bearing.position <= 0.25) b.heel_normal += pressing;
+    if (bearing.position >= 0.75) b.toe_normal += pressing;
+    if (bearing.sliding) b.sliding_normal += pressing;
   }
   // The base's outward normal points into the foundation; the soil presses the wall against it.
   if (base_length2 > 0.0) {

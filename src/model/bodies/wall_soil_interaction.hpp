@@ -73,10 +73,14 @@ class WallSoilInteraction {
   double contact_distance_;
   std::vector<Vec2> force_;  // per soil particle, on the wall
   std::vector<double> torque_, moment_;
-  // Per soil particle: where along the base (0 heel, 1 toe) it bears on it, −1 when it does
-  // not; its normal load on the wall there, and whether its shear is at the bound.
-  std::vector<double> base_position_, base_normal_load_;
-  std::vector<char> base_sliding_;
+  // Per soil particle, how it bears on the base: where along it (0 heel, 1 toe; −1 when it
+  // does not), its normal load on the wall there, and whether its shear is at the bound.
+  struct Bearing {
+    double position = -1.0;
+    double normal_load = 0.0;
+    bool sliding = false;
+  };
+  std::vector<Bearing> bearing_;
 };
 
 }  // namespace sphwall
