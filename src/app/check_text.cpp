@@ -62,6 +62,8 @@ std::string checks_as_text(const nlohmann::json& c, std::size_t index) {
   out += table("Under the active thrust (trial wedge)",
                {{"horizontal thrust E_h", value(c, d::kActiveForceHorizontal, 1e-3), "kN/m"},
                 {"sliding F_s", verdict(c, d::kSlidingFactor, d::kSlidingMinimum), ""},
+                {"sliding resistance R_s, through the " + value(c, d::kSlidingThrough),
+                 value(c, d::kSlidingResistance, 1e-3), "kN/m"},
                 {"overturning F_t", verdict(c, d::kOverturningFactor, d::kOverturningMinimum), ""},
                 {"resultant in the middle third", value(c, d::kMiddleThirdPass), ""},
                 {"toe pressure", value(c, d::kToePressure, 1e-3), "kPa"},

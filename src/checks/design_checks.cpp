@@ -60,6 +60,10 @@ DesignChecks design_checks(const Scene& scene, const WallSpec& wall, int curve_p
   DesignChecks d;
   d.ground = retained_ground(scene, wall);
   d.ground.foundation = foundation_under(scene, wall);
+  if (d.ground.foundation) {  // sliding through the soil under the base (eq. 22c.3)
+    d.ground.wall.soil_under_base = WallBlock::SoilUnderBase{
+        std::tan(d.ground.foundation->friction_angle), d.ground.foundation->cohesion};
+  }
   d.messages = d.ground.problems;
   d.messages.insert(d.messages.end(), d.ground.notes.begin(), d.ground.notes.end());
   d.sliding_minimum = scene.sliding_minimum;
@@ -131,8 +135,9 @@ DesignChecks design_checks(const Scene& scene, const WallSpec& wall, int curve_p
   };
   d.sliding = critical_gravity(
       [&](double g) {
+        if (ground.wall.soil_under_base) return on_wall(g).sliding;  // B' needs the point
         ThrustOnWall t;
-        t.thrust = active_thrust(ground.wedge, g);  // sliding needs no point of application
+        t.thrust = active_thrust(ground.wedge, g);  // on a fixed base no point of application
         return wall_stability(ground.wall, t, g).sliding;
       },
       from, to);

@@ -174,6 +174,8 @@ nlohmann::json to_json(const DesignChecks& d) {
   out[key::kSlidingFactor] = number(w.sliding);
   out[key::kSlidingMinimum] = d.sliding_minimum;
   out[key::kSlidingPass] = w.sliding >= d.sliding_minimum;
+  out[key::kSlidingResistance] = w.sliding_resistance;
+  out[key::kSlidingThrough] = w.slides_through_soil ? "soil" : "interface";
   out[key::kOverturningFactor] = number(w.overturning);
   out[key::kOverturningMinimum] = d.overturning_minimum;
   out[key::kOverturningPass] = w.overturning >= d.overturning_minimum;

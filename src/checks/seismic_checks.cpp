@@ -1,9 +1,8 @@
 #include "checks/seismic_checks.hpp"
 
-#include <limits>
-
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "checks/earth_pressure_coefficients.hpp"
 
@@ -69,7 +68,14 @@ CarriedThrustYield carried_thrust_yield(const RetainedGround& ground, double g,
     const ActiveThrust t = thrust_on_wall(shaken(ground.wedge, k, ratio * k), g).thrust;
     const double normal = (1.0 - ratio * k) * weight + vertical + (t.vertical - still.vertical);
     const double shear = horizontal + (t.horizontal - still.horizontal) + k * weight;
-    return shear > 0.0 ? mu * normal / shear : std::numeric_limits<double>::infinity();
+    // On soil no more than the soil's strength under the base (eq. 22c.3), its cohesion over
+    // the whole base: the carried thrust has no point of application to give B'.
+    double resistance = mu * normal;
+    if (const auto& soil = ground.wall.soil_under_base) {
+      resistance = std::min(resistance, normal * soil->tan_friction +
+                                            soil->cohesion * ground.wall.base_width);
+    }
+    return shear > 0.0 ? resistance / shear : std::numeric_limits<double>::infinity();
   };
   c.yield_coefficient = yield_by_bisection(sliding);
   if (c.yield_coefficient && *c.yield_coefficient > 0.0) {

@@ -1,5 +1,6 @@
 #include "checks/wall_stability.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -35,13 +36,23 @@ WallStability wall_stability(const WallBlock& wall, const ThrustOnWall& thrust, 
   const double inertia = kh != 0.0 ? kh * s.weight : 0.0;
   s.base_normal = carried + ev;
   s.base_shear = kh != 0.0 ? eh + inertia : eh;
-  s.sliding = s.base_shear > 0.0 ? wall.base_friction * s.base_normal / s.base_shear : kInfinite;
   const double restoring =
       carried * wall.centroid_to_toe + ev * (b - z / std::tan(wall.back_angle));
   const double overturning = kh != 0.0 ? eh * z + inertia * wall.centroid_height : eh * z;
   s.overturning = overturning > 0.0 ? restoring / overturning : kInfinite;
   s.resultant_from_toe = (restoring - overturning) / s.base_normal;
   s.eccentricity = 0.5 * b - s.resultant_from_toe;
+  s.sliding_resistance = wall.base_friction * s.base_normal;
+  if (wall.soil_under_base) {  // eq. 22c.3
+    const double compressed = std::max(0.0, b - 2.0 * std::abs(s.eccentricity));
+    const double soil = s.base_normal * wall.soil_under_base->tan_friction +
+                        wall.soil_under_base->cohesion * compressed;
+    if (soil < s.sliding_resistance) {
+      s.sliding_resistance = soil;
+      s.slides_through_soil = true;
+    }
+  }
+  s.sliding = s.base_shear > 0.0 ? s.sliding_resistance / s.base_shear : kInfinite;
   s.middle_third = std::abs(s.eccentricity) <= b / 6.0;
   const double mean = s.base_normal / b;
   if (s.middle_third) {

@@ -41,6 +41,34 @@ TEST(WallStability, RectangularBlockUnderAHorizontalThrust) {
   EXPECT_NEAR(s.toe_pressure + s.heel_pressure, 2.0 * g / 0.6, 1e-6);
 }
 
+// A base rougher than the soil it stands on slides through the soil (EN 1997-1 §6.5.3: δ ≤ φ'):
+// the same block (G = 16 951 N/m, e = 0.0579 m, B' = 0.6 − 2e = 0.4842 m) with μ = 3 on a
+// foundation of φ' = 30°, c' = 2 kPa: R_s = G tan 30° + c' B' = 9 787 + 968 = 10 755 N/m, not
+// μ G = 50 853 N/m; F_s = 10 755 / 2943 = 3.654. With μ = 0.15 the interface still governs.
+TEST(WallStability, OnSoilARoughBaseSlidesThroughTheSoilUnderIt) {
+  WallSpec spec;
+  spec.height = 1.2, spec.base_width = 0.6, spec.top_width = 0.6, spec.density = 2400.0;
+  spec.base_friction = 3.0;
+  WallBlock block = wall_block(spec);
+  block.soil_under_base = WallBlock::SoilUnderBase{std::tan(std::numbers::pi / 6.0), 2000.0};
+  ThrustOnWall t;
+  t.thrust.horizontal = 2943.0;
+  t.application_height = 1.0 / 3.0;
+  const WallStability s = wall_stability(block, t, kG);
+  const double g = 2400.0 * 0.72 * kG;
+  const double compressed = 0.6 - 2.0 * (0.3 - (0.3 - 2943.0 / 3.0 / g));
+  EXPECT_NEAR(compressed, 0.4842, 1e-4);
+  const double soil = g * std::tan(std::numbers::pi / 6.0) + 2000.0 * compressed;
+  EXPECT_NEAR(soil, 10755.0, 1.0);
+  EXPECT_TRUE(s.slides_through_soil);
+  EXPECT_NEAR(s.sliding_resistance, soil, 1e-6);
+  EXPECT_NEAR(s.sliding, soil / 2943.0, 1e-12);  // 3.654, against μ G / E = 17.3
+  block.base_friction = 0.15;
+  const WallStability smooth = wall_stability(block, t, kG);
+  EXPECT_FALSE(smooth.slides_through_soil);
+  EXPECT_NEAR(smooth.sliding, 0.15 * g / 2943.0, 1e-12);
+}
+
 TEST(WallStability, OutsideTheMiddleThirdTheHeelLifts) {
   // The same block under 4 × the thrust: x_R = 0.3 − 4 × 981/16 951 = 0.0685 m < b/3 = 0.2 m,
   // the heel lifts and the toe carries 2G/(3 x_R) over 3 x_R; F_t = 5.18 / 4 = 1.30.
