@@ -29,24 +29,12 @@ namespace keys = contract::summary;
 namespace design = keys::design;
 namespace un = contract::study::uncertainty;
 
-// The columns: each row's label, its value and unit, the study's error bars of a figure, a
-// check's limit, and the verdict in words.
-HeadlineTable verdict_table() {
-  return HeadlineTable({{"figure", "figure"},
-                        {"value", "value"},
-                        {"unit", "unit"},
-                        {"uncertainty", "± U over dx"},
-                        {"band_low", "band over dx: from"},
-                        {"band_high", "to"},
-                        {"seeds_std", "std over seeds"},
-                        {"limit", "limit"},
-                        {"verdict", "verdict"}});
-}
-
-// The study a run belongs to: study.json and its path relative to the run's report.
+// The study a run belongs to: study.json, its path relative to the run's report, and the run's
+// folder relative to the study.
 struct Study {
   json manifest;
   std::string source;
+  std::string run_folder;
 };
 
 std::optional<Study> study_of_run(const fs::path& run_folder) {
@@ -54,7 +42,69 @@ std::optional<Study> study_of_run(const fs::path& run_folder) {
   if (study.empty()) return std::nullopt;
   const fs::path own = fs::absolute(run_folder).lexically_normal();
   return Study{read_json_file((study / contract::kStudyManifest).string()),
-               fs::relative(study, own).generic_string() + "/" + contract::kStudyManifest};
+               fs::relative(study, own).generic_string() + "/" + contract::kStudyManifest,
+               fs::relative(own, fs::absolute(study).lexically_normal()).generic_string()};
+}
+
+// A run of the study's other variants (--vary) at this run's dx: the same scene with one
+// setting changed, so that beside the error bars over dx and seeds the table shows how far
+// that setting moves each figure.
+struct VariantRun {
+  std::string column;  // variant_K
+  std::string name;    // e.g. "local_damping.factor=0.6"
+  std::string key;     // variants.K.runs.R in study.json
+};
+
+std::vector<VariantRun> other_variants_at_this_dx(const std::optional<Study>& study) {
+  std::vector<VariantRun> out;
+  if (!study) return out;
+  const json variants = study->manifest.value(contract::study::kVariants, json::array());
+  std::optional<double> dx;
+  std::size_t own = variants.size();
+  for (std::size_t v = 0; v < variants.size() && !dx; ++v) {
+    for (const json& run : variants[v].value("runs", json::array())) {
+      if (run.value("run_folder", std::string()) == study->run_folder) {
+        dx = run.value("dx", 0.0);
+        own = v;
+      }
+    }
+  }
+  if (!dx || *dx <= 0.0) return out;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    if (v == own) continue;
+    const json runs = variants[v].value("runs", json::array());
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      if (std::abs(runs[r].value("dx", 0.0) - *dx) > 1e-9 * *dx) continue;
+      out.push_back({fmt::format("variant_{}", v), variants[v].value("name", std::string()),
+                     fmt::format("{}.{}.runs.{}", contract::study::kVariants, v, r)});
+    }
+  }
+  return out;
+}
+
+// The columns: each row's label, its value and unit, the study's error bars of a figure, the
+// same figure in the study's other variants at this dx, a check's limit, and the verdict.
+HeadlineTable verdict_table(const std::vector<VariantRun>& variants) {
+  std::vector<std::pair<std::string, std::string>> columns = {
+      {"figure", "figure"},         {"value", "value"},      {"unit", "unit"},
+      {"uncertainty", "± U over dx"}, {"band_low", "band over dx: from"}, {"band_high", "to"},
+      {"seeds_std", "std over seeds"}};
+  for (const VariantRun& v : variants) columns.emplace_back(v.column, v.name + ", same dx");
+  columns.emplace_back("limit", "limit");
+  columns.emplace_back("verdict", "verdict");
+  return HeadlineTable(std::move(columns));
+}
+
+// The current row's figure in each other variant at this dx.
+void variant_cells(HeadlineTable& t, const Study& study, const std::vector<VariantRun>& variants,
+                   const std::string& quantity) {
+  const double scale = quantity_style(quantity).scale;
+  for (const VariantRun& v : variants) {
+    const std::string key = v.key + ".qoi." + quantity + ".value";
+    if (const auto x = number_at(study.manifest, key)) {
+      t.number(v.column, *x, {study.source, key}, scale, 4);
+    }
+  }
 }
 
 std::string at(const std::string& object, const std::string& key) {
@@ -124,7 +174,8 @@ std::vector<double> study_cells(HeadlineTable& t, const Study& study, const std:
 
 // The wall's final displacement and tilt with the study's error bars, when it overturned and
 // whether it came to rest. Returns the spacings the study's band is over.
-std::vector<double> wall_rows(HeadlineTable& t, const json& s, const std::optional<Study>& study) {
+std::vector<double> wall_rows(HeadlineTable& t, const json& s, const std::optional<Study>& study,
+                              const std::vector<VariantRun>& variants) {
   namespace w = keys::wall;
   std::vector<double> spacings;
   if (find_path(s, keys::kWall) == nullptr) return spacings;
@@ -132,7 +183,11 @@ std::vector<double> wall_rows(HeadlineTable& t, const json& s, const std::option
   const auto max_tilt = number_at(s, at(keys::kWall, w::kMaxAbsTilt));
   if (figure_row(t, s, "final wall displacement u_x", at(keys::kWall, w::kFinalDisplacementX),
                  "mm", 1e3)) {
-    if (study) spacings = study_cells(t, *study, std::string("wall_") + w::kFinalDisplacementX);
+    if (study) {
+      const std::string quantity = std::string("wall_") + w::kFinalDisplacementX;
+      spacings = study_cells(t, *study, quantity);
+      variant_cells(t, *study, variants, quantity);
+    }
     if (max_x) {
       const bool slid = contract::wall_slid(*max_x);
       t.text("verdict", fmt::format("{} {} mm)", slid ? "slid (more than" : "stayed (under",
@@ -141,7 +196,11 @@ std::vector<double> wall_rows(HeadlineTable& t, const json& s, const std::option
   }
   if (figure_row(t, s, "final wall tilt (+ leaning forward)", at(keys::kWall, w::kFinalTilt), "°",
                  1.0, 3)) {
-    if (study) study_cells(t, *study, std::string("wall_") + w::kFinalTilt);
+    if (study) {
+      const std::string quantity = std::string("wall_") + w::kFinalTilt;
+      study_cells(t, *study, quantity);
+      variant_cells(t, *study, variants, quantity);
+    }
     if (max_tilt) {
       const bool tilted = contract::wall_tilted(*max_tilt);
       t.text("verdict", fmt::format("{} {}°)", tilted ? "tilted (more than" : "stayed (under",
@@ -289,8 +348,9 @@ std::string millimetres(double metres) { return format_significant(metres * 1e3,
 
 mstch::node verdict_section(const json& summary, const fs::path& run_folder) {
   const std::optional<Study> study = study_of_run(run_folder);
-  HeadlineTable table = verdict_table();
-  const std::vector<double> spacings = wall_rows(table, summary, study);
+  const std::vector<VariantRun> variants = other_variants_at_this_dx(study);
+  HeadlineTable table = verdict_table(variants);
+  const std::vector<double> spacings = wall_rows(table, summary, study, variants);
   const bool checks = design_rows(table, summary);
   seismic_rows(table, summary);
   paper_rows(table, summary);
@@ -322,6 +382,37 @@ mstch::node verdict_section(const json& summary, const fs::path& run_folder) {
       }
       note(text + " (docs/method.md §26).");
     }
+  }
+  if (study && !variants.empty()) {
+    // How far each variant's setting moves the headline, beside its uncertainty over dx.
+    const std::string quantity = std::string("wall_") + keys::wall::kFinalDisplacementX;
+    const auto own = number_at(summary, at(keys::kWall, keys::wall::kFinalDisplacementX));
+    std::vector<std::string> moves;
+    for (const VariantRun& v : variants) {
+      const auto x = number_at(study->manifest, v.key + ".qoi." + quantity + ".value");
+      if (!own || !x || *own == 0.0) continue;
+      const double change = 100.0 * (*x / *own - 1.0);
+      std::string text = fmt::format("{} moves it {}{} %", v.name, change < 0.0 ? "−" : "+",
+                                     format_significant(std::abs(change), 2));
+      if (const auto fit = quantity_fit_path(study->manifest, quantity, false)) {
+        const auto u = number_at(study->manifest, *fit + contract::study::fit::kUncertainty + "." +
+                                                      un::kUncertainty);
+        if (u && *u > 0.0) {
+          text += fmt::format(", {} times U", format_significant(std::abs(*x - *own) / *u, 2));
+        }
+      }
+      moves.push_back(text);
+    }
+    std::string text =
+        "A column named after a setting gives the figure in the study's run with that one "
+        "setting changed (sphwall study --vary) at this run's dx: how far the setting moves it, "
+        "beside the error bars over dx and seeds.";
+    if (!moves.empty()) {
+      text += " The final displacement: ";
+      for (std::size_t k = 0; k < moves.size(); ++k) text += (k ? "; " : "") + moves[k];
+      text += ".";
+    }
+    note(text);
   }
   if (checks) {
     note("The checks are those of limit equilibrium on the scene as built (section Limit "

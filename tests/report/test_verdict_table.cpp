@@ -251,6 +251,52 @@ TEST(VerdictTable, InAStudyHoldsTheFinalDisplacementWithItsBandAndTheSpreadOverS
   expect_traced(run, table, 14);
 }
 
+// A study with a variant (sphwall study --vary local_damping.factor=0.6): the run's table
+// gains a column with the variant's run at the same dx (not its run at another dx), traced to
+// study.json, and a note of how far the setting moves the final displacement beside U:
+// 4.11 against 4.23 mm is −2.8 %, |Δ| = 0.12 mm = 8 × U (U = 0.015 mm).
+TEST(VerdictTable, AStudysVariantAtTheSameDxStandsBesideTheErrorBars) {
+  const auto study = testing::scratch_dir("report/verdict_variant");
+  const std::string q = "wall_final_displacement_x_m";
+  const auto run_at = [&](const std::string& folder, double dx, double value) {
+    return json{{"run_folder", folder}, {"dx", dx}, {"qoi", {{q, {{"value", value}}}}}};
+  };
+  const json manifest = {
+      {"quantities", {q}},
+      {"primary_quantity", q},
+      {"variants",
+       {{{"name", "baseline"},
+         {"runs",
+          {run_at("runs/baseline/dx_0.1", 0.1, 0.00466), run_at("runs/baseline/dx_0.05", 0.05, 0.00423)}},
+         {"convergence",
+          {{q,
+            {{"discretisation_uncertainty",
+              {{"kind", "monotone"},
+               {"spacings", {0.05, 0.1, 0.2}},
+               {"values", {0.00423, 0.00466, 0.00540}},
+               {"uncertainty", 0.000015},
+               {"band_low", 0.004215},
+               {"band_high", 0.004245}}}}}}}},
+        {{"name", "local_damping.factor=0.6"},
+         {"runs",
+          {run_at("runs/local_damping.factor_0.6/dx_0.1", 0.1, 0.00454),
+           run_at("runs/local_damping.factor_0.6/dx_0.05", 0.05, 0.00411)}}}}}};
+  fs::create_directories(study);
+  std::ofstream(study / contract::kStudyManifest) << manifest.dump(1);
+  const fs::path run = study / contract::kStudyRunsFolder / "baseline" / "dx_0.05";
+  const std::string html = report_of(run, resting_wall());
+  const std::string table = first_table(html);
+  EXPECT_TRUE(column_names(table).count("variant_1"));
+  EXPECT_NE(table.find("local_damping.factor=0.6, same dx"), std::string::npos);
+  const std::string row = row_of(table, "final wall displacement u_x");
+  const std::string cell = "data-source=\"../../../study.json\" data-key=\"variants.1.runs.1.qoi." +
+                           q + ".value\" data-scale=\"1000\">4.11<";
+  EXPECT_NE(row.find(cell), std::string::npos) << row;
+  EXPECT_EQ(row.find(">4.54<"), std::string::npos);  // its run at dx 0.1 m is not this one's
+  EXPECT_NE(html.find("local_damping.factor=0.6 moves it −2.8 %, 8 times U"), std::string::npos);
+  expect_traced(run, table, 10);
+}
+
 // The default case (cases/paper/ramp_3g.toml) as a small study, coarse: dx 0.8, 0.6, 0.4 m,
 // and two seeds at --ensemble-dx 0.8 m, coarser than its finest run, their lattices moved by
 // up to 1e-3 dx. The finest run's first table holds its final displacement with the band
