@@ -326,10 +326,8 @@ inline constexpr char kCentroidToToe[] = "centroid_to_toe_m";
 inline constexpr char kSlidingFactor[] = "sliding_factor";
 inline constexpr char kSlidingMinimum[] = "sliding_minimum";
 inline constexpr char kSlidingPass[] = "sliding_pass";
-// The base's sliding resistance R_s (N/m) and what governs it: "interface" (μ V) or, on a
-// foundation soil, "soil" (V tan φ' + c' B', eq. 22c.3).
-inline constexpr char kSlidingResistance[] = "sliding_resistance_N_per_m";
-inline constexpr char kSlidingThrough[] = "sliding_through";
+inline constexpr char kSlidingResistance[] = "sliding_resistance_N_per_m";  // R_s, eq. 22c.3
+inline constexpr char kSlidingThrough[] = "sliding_through";  // "interface" (μ V) or "soil"
 inline constexpr char kOverturningFactor[] = "overturning_factor";
 inline constexpr char kOverturningMinimum[] = "overturning_minimum";
 inline constexpr char kOverturningPass[] = "overturning_pass";
