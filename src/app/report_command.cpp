@@ -7,6 +7,7 @@
 #include "app/fos_command.hpp"
 #include "app/run_command.hpp"
 #include "app/sweep_command.hpp"
+#include "contract/study_manifest_keys.hpp"
 #include "render/command/render_command.hpp"
 #include "report/case_report.hpp"
 #include "report/figures_module.hpp"
@@ -14,6 +15,9 @@
 #include "report/study_report.hpp"
 
 namespace sphwall {
+
+namespace variant_keys = contract::study::variant;
+namespace run_keys = contract::study::variant::run;
 
 namespace fs = std::filesystem;
 
@@ -66,15 +70,15 @@ int study_report_command(const fs::path& folder) {
   };
   fs::path finest;
   double finest_dx = 0.0;
-  for (const auto& variant : study.value("variants", nlohmann::json::array())) {
-    for (const auto& run : variant.value("runs", nlohmann::json::array())) {
-      const fs::path run_folder = folder / run.value("run_folder", std::string());
+  for (const auto& variant : study.value(contract::study::kVariants, nlohmann::json::array())) {
+    for (const auto& run : variant.value(variant_keys::kRuns, nlohmann::json::array())) {
+      const fs::path run_folder = folder / run.value(run_keys::kFolder, std::string());
       if (!fs::exists(run_folder / contract::kSummary)) continue;
       const int code = case_report_command(run_folder, true, parent(run_folder));
       if (code != kOk) return code;
       // The smallest dx of the scene's own settings, whatever order --refine listed them in.
-      const double dx = run.value("dx", 0.0);
-      if (variant.value("name", std::string()) == "baseline" &&
+      const double dx = run.value(run_keys::kDx, 0.0);
+      if (variant.value(variant_keys::kName, std::string()) == variant_keys::kBaseline &&
           (finest.empty() || dx < finest_dx)) {
         finest = run_folder;
         finest_dx = dx;

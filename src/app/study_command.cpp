@@ -20,13 +20,17 @@
 
 namespace sphwall {
 
+namespace variant_keys = contract::study::variant;
+namespace run_keys = contract::study::variant::run;
+namespace qoi_keys = contract::study::variant::run::quantity;
+
 namespace {
 
 using nlohmann::json;
 namespace summary = contract::summary;
 
 struct Variant {
-  std::string name;                    // "baseline" or "key=value"
+  std::string name;                    // "baseline" (variant_keys::kBaseline) or "key=value"
   std::vector<std::string> overrides;  // --set of this variant
   std::string argument;                // the option it comes from: "--vary cfl=0.2,0.3"
 };
@@ -85,18 +89,19 @@ void write_csv(const json& study, const std::filesystem::path& file) {
   auto num = [](const json& j) {
     return j.is_number() ? fmt::format("{:.9g}", j.get<double>()) : "";
   };
-  for (const auto& variant : study["variants"]) {
-    for (const auto& run : variant["runs"]) {
+  for (const auto& variant : study[contract::study::kVariants]) {
+    for (const auto& run : variant[variant_keys::kRuns]) {
       const std::string head = fmt::format(
-          "{},{},{},{},{},{},{},{},{},{}", variant["name"].get<std::string>(), num(run["dx"]),
-          num(run[summary::kHOverDx]), num(run[summary::kCfl]),
-          run[summary::kKernel].get<std::string>(), run["particles"].get<std::size_t>(),
+          "{},{},{},{},{},{},{},{},{},{}", variant[variant_keys::kName].get<std::string>(),
+          num(run[run_keys::kDx]), num(run[summary::kHOverDx]), num(run[summary::kCfl]),
+          run[summary::kKernel].get<std::string>(), run[run_keys::kParticles].get<std::size_t>(),
           run[summary::kSteps].get<std::size_t>(), num(run[summary::kWallSeconds]),
           num(run[summary::kParticleStepsPerSecond]), run[summary::kStatus].get<std::string>());
-      for (const auto& [name, q] : run["qoi"].items()) {
-        const auto& c = variant["convergence"][name];
-        csv += fmt::format("{},{},{},{},{},{}\n", head, name, num(q["value"]), num(q["error"]),
-                           num(c["order"]), c["method"].get<std::string>());
+      for (const auto& [name, q] : run[run_keys::kQuantities].items()) {
+        const auto& c = variant[contract::study::kConvergence][name];
+        csv += fmt::format("{},{},{},{},{},{}\n", head, name, num(q[qoi_keys::kValue]),
+                           num(q[qoi_keys::kError]), num(c[contract::study::fit::kOrder]),
+                           c[contract::study::fit::kMethod].get<std::string>());
       }
     }
   }
@@ -151,16 +156,17 @@ bool parse_refine(const std::string& refine, std::vector<double>& spacings, std:
 void mark_run_summaries(const StudyOptions& o, const json& study) {
   namespace s = contract::study;
   for (const auto& variant : study[s::kVariants]) {
-    for (const auto& run : variant["runs"]) {
-      const auto file = o.output / run["run_folder"].get<std::string>() / contract::kSummary;
+    for (const auto& run : variant[variant_keys::kRuns]) {
+      const auto file = o.output / run[run_keys::kFolder].get<std::string>() / contract::kSummary;
       json summary = read_json(file);
       if (!summary.is_object()) continue;
       json quantities = json::object();
       for (const auto& [name, fit] : variant[s::kConvergence].items()) {
         quantities[name] = fit[s::fit::kUncertainty];
       }
-      summary[s::kRunUncertainty] = {{s::kRunStudy, "../../../" + std::string(contract::kStudyManifest)},
-                                     {s::kRunQuantities, quantities}};
+      summary[s::kRunUncertainty] = {
+          {s::kRunStudy, "../../../" + std::string(contract::kStudyManifest)},
+          {s::kRunQuantities, quantities}};
       write_text_atomically(file, summary.dump(2) + "\n");
     }
   }
@@ -243,7 +249,7 @@ int study_command(const StudyOptions& o) {
     return kBadInput;
   }
   std::vector<Variant> variants;
-  if (!spacings.empty()) variants.push_back({"baseline", {}, "--refine " + o.refine});
+  if (!spacings.empty()) variants.push_back({variant_keys::kBaseline, {}, "--refine " + o.refine});
   for (const std::string& text : o.vary) {
     std::string error;
     if (!parse_vary(text, variants, error)) {
@@ -268,30 +274,32 @@ int study_command(const StudyOptions& o) {
   int jobs = 1;
   if (const int code = run_study_runs(o, runs, jobs); code != kOk) return code;
 
-  json study = {{"scene", o.scene.string()},
-                {"refine", spacings},
-                {"overrides", o.overrides},
+  json study = {{contract::study::kScene, o.scene.string()},
+                {contract::study::kRefine, spacings},
+                {contract::study::kOverrides, o.overrides},
                 {contract::study::kJobs, jobs},
-                {"variants", json::array()}};
+                {contract::study::kVariants, json::array()}};
   std::vector<std::string> quantity_order;  // as study_quantities lists them
   for (const Variant& variant : variants) {
-    json v = {{"name", variant.name}, {"overrides", variant.overrides}, {"runs", json::array()}};
+    json v = {{variant_keys::kName, variant.name},
+              {variant_keys::kOverrides, variant.overrides},
+              {variant_keys::kRuns, json::array()}};
     for (double dx : spacings) {
       const std::string folder = refinement_run(o, variant, dx).folder;
       // The run's figures under the summary's keys ("particles": its soil particles).
       const json s = read_json(o.output / folder / contract::kSummary);
-      json r = {
-          {"dx", dx},
-          {"run_folder", folder},
-          {summary::kStatus, s.value(summary::kStatus, "missing")},
-          {summary::kHOverDx, s.value(summary::kHOverDx, 0.0)},
-          {summary::kKernel, s.value(summary::kKernel, "")},
-          {"particles", s[summary::kParticles].value(summary::particles::kSoil, std::size_t{0})},
-          {summary::kSteps, s.value(summary::kSteps, std::size_t{0})},
-          {summary::kWallSeconds, s.value(summary::kWallSeconds, 0.0)},
-          {summary::kLoopSeconds, s.value(summary::kLoopSeconds, 0.0)},
-          {summary::kThreads, s.value(summary::kThreads, 0)},
-          {summary::kParticleStepsPerSecond, s.value(summary::kParticleStepsPerSecond, 0.0)}};
+      json r = {{run_keys::kDx, dx},
+                {run_keys::kFolder, folder},
+                {summary::kStatus, s.value(summary::kStatus, "missing")},
+                {summary::kHOverDx, s.value(summary::kHOverDx, 0.0)},
+                {summary::kKernel, s.value(summary::kKernel, "")},
+                {run_keys::kParticles,
+                 s[summary::kParticles].value(summary::particles::kSoil, std::size_t{0})},
+                {summary::kSteps, s.value(summary::kSteps, std::size_t{0})},
+                {summary::kWallSeconds, s.value(summary::kWallSeconds, 0.0)},
+                {summary::kLoopSeconds, s.value(summary::kLoopSeconds, 0.0)},
+                {summary::kThreads, s.value(summary::kThreads, 0)},
+                {summary::kParticleStepsPerSecond, s.value(summary::kParticleStepsPerSecond, 0.0)}};
       r[summary::kCfl] = s.value(summary::kCfl, 0.0);
       json qoi = json::object();
       for (const Quantity& q : study_quantities(s)) {
@@ -299,13 +307,14 @@ int study_command(const StudyOptions& o) {
             quantity_order.end()) {
           quantity_order.push_back(q.name);
         }
-        qoi[q.name] = {{"value", q.value}, {"exact", q.exact ? json(*q.exact) : json(nullptr)}};
+        qoi[q.name] = {{qoi_keys::kValue, q.value},
+                       {qoi_keys::kExact, q.exact ? json(*q.exact) : json(nullptr)}};
       }
-      r["qoi"] = qoi;
-      v["runs"].push_back(r);
+      r[run_keys::kQuantities] = qoi;
+      v[variant_keys::kRuns].push_back(r);
     }
     fit_variant(v);
-    study["variants"].push_back(v);
+    study[contract::study::kVariants].push_back(v);
   }
   if (const json time_step = fit_time_step(study); !time_step.is_null()) {
     study[contract::study::kTimeStep] = time_step;
@@ -331,27 +340,33 @@ int study_command(const StudyOptions& o) {
   write_csv(study, o.output / contract::kStudyTable);
   mark_run_summaries(o, study);
 
-  for (const auto& v : study["variants"]) {
-    fmt::print("{}:\n  {:>10} {:>10} {:>10} {:>12} {:>12}\n", v["name"].get<std::string>(), "dx",
-               "particles", "wall s", primary, "error");
-    for (const auto& r : v["runs"]) {
-      const json q = r["qoi"].value(primary, json::object());
-      fmt::print("  {:>10.4g} {:>10} {:>10.3g} {:>12.4g} {:>12.4g}\n", r["dx"].get<double>(),
-                 r["particles"].get<std::size_t>(), r[summary::kWallSeconds].get<double>(),
-                 q.value("value", NAN),
-                 q.contains("error") && q["error"].is_number() ? q["error"].get<double>() : NAN);
+  for (const auto& v : study[contract::study::kVariants]) {
+    fmt::print("{}:\n  {:>10} {:>10} {:>10} {:>12} {:>12}\n",
+               v[variant_keys::kName].get<std::string>(), "dx", "particles", "wall s", primary,
+               "error");
+    for (const auto& r : v[variant_keys::kRuns]) {
+      const json q = r[run_keys::kQuantities].value(primary, json::object());
+      fmt::print("  {:>10.4g} {:>10} {:>10.3g} {:>12.4g} {:>12.4g}\n",
+                 r[run_keys::kDx].get<double>(), r[run_keys::kParticles].get<std::size_t>(),
+                 r[summary::kWallSeconds].get<double>(), q.value(qoi_keys::kValue, NAN),
+                 q.contains(qoi_keys::kError) && q[qoi_keys::kError].is_number()
+                     ? q[qoi_keys::kError].get<double>()
+                     : NAN);
     }
-    const json c = v["convergence"].value(primary, json::object());
-    if (c.contains("order") && c["order"].is_number()) {
-      fmt::print("  observed order of {} ({}): {:.2f}\n", primary, c["method"].get<std::string>(),
-                 c["order"].get<double>());
+    const json c = v[contract::study::kConvergence].value(primary, json::object());
+    if (c.contains(contract::study::fit::kOrder) && c[contract::study::fit::kOrder].is_number()) {
+      fmt::print("  observed order of {} ({}): {:.2f}\n", primary,
+                 c[contract::study::fit::kMethod].get<std::string>(),
+                 c[contract::study::fit::kOrder].get<double>());
     } else {
-      fmt::print("  no observed order of {}: {}\n", primary, c.value("note", "no runs"));
+      fmt::print("  no observed order of {}: {}\n", primary,
+                 c.value(contract::study::fit::kNote, "no runs"));
     }
     fmt::print("  discretisation uncertainty over dx (Celik et al. 2008):\n");
     for (const auto& name : quantity_order) {
-      if (v["convergence"].contains(name)) {
-        print_uncertainty(name, v["convergence"][name][contract::study::fit::kUncertainty]);
+      if (v[contract::study::kConvergence].contains(name)) {
+        print_uncertainty(
+            name, v[contract::study::kConvergence][name][contract::study::fit::kUncertainty]);
       }
     }
   }

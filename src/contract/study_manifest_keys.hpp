@@ -19,8 +19,30 @@ inline constexpr char kJobs[] = "jobs";
 inline constexpr char kEnsemble[] = "ensemble";  // the block below, absent without --ensemble
 // The figures drawn in the study's plots/, by file name (report/study_plots.hpp).
 inline constexpr char kPlots[] = "plots";
+inline constexpr char kScene[] = "scene";          // the scene file, as given
+inline constexpr char kRefine[] = "refine";        // the spacings of --refine (m), in its order
+inline constexpr char kOverrides[] = "overrides";  // --set key=value of every run
 // Each variant of the refinement (the scene's own settings first, "baseline"), with its runs.
 inline constexpr char kVariants[] = "variants";
+namespace variant {
+inline constexpr char kName[] = "name";  // kBaseline, or the --vary setting "key=value"
+inline constexpr char kBaseline[] = "baseline";
+inline constexpr char kOverrides[] = "overrides";  // its --set key=value beyond the study's
+inline constexpr char kRuns[] = "runs";            // one object a spacing, in kRefine's order:
+namespace run {
+inline constexpr char kDx[] = "dx";                // m
+inline constexpr char kFolder[] = "run_folder";    // relative to study.json
+inline constexpr char kParticles[] = "particles";  // the run's soil particles
+// Beside these, the run's figures under the summary's keys (summary_keys.hpp: status, steps,
+// wall_seconds, ...).
+inline constexpr char kQuantities[] = "qoi";  // name → the block below
+namespace quantity {
+inline constexpr char kValue[] = "value";
+inline constexpr char kExact[] = "exact";  // the analytical value; null: none
+inline constexpr char kError[] = "error";  // against kExact or Richardson's value; null: none
+}  // namespace quantity
+}  // namespace run
+}  // namespace variant
 // Per variant: quantity → its fit over dx (docs/method.md §27).
 inline constexpr char kConvergence[] = "convergence";
 namespace fit {

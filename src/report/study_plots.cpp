@@ -4,11 +4,16 @@
 #include <optional>
 
 #include "contract/run_folder.hpp"
+#include "contract/study_manifest_keys.hpp"
 #include "report/figure_style.hpp"
 #include "report/figures_module.hpp"
 #include "report/json_path.hpp"
 
 namespace sphwall::report {
+
+namespace variant_keys = contract::study::variant;
+namespace run_keys = contract::study::variant::run;
+namespace qoi_keys = contract::study::variant::run::quantity;
 
 namespace {
 
@@ -30,10 +35,11 @@ template <class X>
 std::vector<std::pair<double, double>> points(const json& variant, const std::string& quantity,
                                               double scale, X x_of) {
   std::vector<std::pair<double, double>> out;
-  for (const auto& run : variant["runs"]) {
+  for (const auto& run : variant[variant_keys::kRuns]) {
     if (run[contract::summary::kStatus] != contract::summary::status::kCompleted) continue;
-    if (!run["qoi"].contains(quantity)) continue;
-    out.emplace_back(x_of(run), run["qoi"][quantity]["value"].get<double>() * scale);
+    if (!run[run_keys::kQuantities].contains(quantity)) continue;
+    out.emplace_back(x_of(run),
+                     run[run_keys::kQuantities][quantity][qoi_keys::kValue].get<double>() * scale);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -56,8 +62,8 @@ void set_line(render::LineChart& chart, const std::string& label,
 // (the first the chart's own); the largest x drawn, or none when no variant has a value.
 template <class X>
 std::optional<double> variant_lines(const json& study, const std::string& quantity,
-                                    const std::string& x_title, const std::string& what,
-                                    X x_of, render::LineChart& chart) {
+                                    const std::string& x_title, const std::string& what, X x_of,
+                                    render::LineChart& chart) {
   const FigureStyle style = quantity_style(quantity);
   chart.title = style.label + " against " + what;
   chart.x_title = x_title;
@@ -68,7 +74,7 @@ std::optional<double> variant_lines(const json& study, const std::string& quanti
   for (const auto& variant : study[keys::kVariants]) {
     const auto p = points(variant, quantity, style.scale, x_of);
     if (p.empty()) continue;
-    set_line(chart, variant["name"].get<std::string>(), p, !x_end);
+    set_line(chart, variant[variant_keys::kName].get<std::string>(), p, !x_end);
     x_end = std::max(x_end.value_or(p.back().first), p.back().first);
   }
   return x_end;
@@ -83,15 +89,15 @@ render::ChartLine level(const std::string& label, double y, double x_end) {
 // its uncertainty's band.
 bool quantity_vs_dx(const json& study, const std::string& quantity, render::LineChart& chart) {
   const FigureStyle style = quantity_style(quantity);
-  const auto end = variant_lines(study, quantity, "dx [mm]", "the particle spacing",
-                                 [](const json& run) { return run["dx"].get<double>() * 1e3; },
-                                 chart);
+  const auto end = variant_lines(
+      study, quantity, "dx [mm]", "the particle spacing",
+      [](const json& run) { return run[run_keys::kDx].get<double>() * 1e3; }, chart);
   if (!end) return false;
   const double dx_end = *end;
   const json* u = find_path(study, keys::kVariants);
   if (u != nullptr && !u->empty()) {
-    u = find_path((*u)[0], std::string(keys::kConvergence) + "." + quantity + "." +
-                               keys::fit::kUncertainty);
+    u = find_path((*u)[0],
+                  std::string(keys::kConvergence) + "." + quantity + "." + keys::fit::kUncertainty);
   }
   if (u != nullptr) {
     const std::string kind = u->value(un::kKind, std::string());
@@ -101,10 +107,10 @@ bool quantity_vs_dx(const json& study, const std::string& quantity, render::Line
     }
     const auto low = number_at(*u, un::kBandLow), high = number_at(*u, un::kBandHigh);
     if (low && high && kind != kinds::kUnchanged) {
-      const std::string name = kind == kinds::kMonotone      ? "GCI band"
+      const std::string name = kind == kinds::kMonotone ? "GCI band"
                                : kind == kinds::kOscillatory || kind == kinds::kFinestAgree
                                    ? "band of the three"
-                                                       : "range (divergent)";
+                                   : "range (divergent)";
       chart.more_lines.push_back(level(name + " (upper)", *high * style.scale, dx_end));
       chart.more_lines.push_back(level(name + " (lower)", *low * style.scale, dx_end));
     }
@@ -115,14 +121,15 @@ bool quantity_vs_dx(const json& study, const std::string& quantity, render::Line
 // The quantity against wall time: every variant a line; the ensemble's seeds as markers.
 bool quantity_vs_cost(const json& study, const std::string& quantity, render::LineChart& chart) {
   const FigureStyle style = quantity_style(quantity);
-  const auto end = variant_lines(study, quantity, "wall time [s]", "cost", [](const json& run) {
-    return run[contract::summary::kWallSeconds].get<double>();
-  }, chart);
+  const auto end = variant_lines(
+      study, quantity, "wall time [s]", "cost",
+      [](const json& run) { return run[contract::summary::kWallSeconds].get<double>(); }, chart);
   if (!end) return false;
-  if (const json* runs = find_path(study, std::string(keys::kEnsemble) + "." +
-                                              keys::ensemble::kRuns)) {
+  if (const json* runs =
+          find_path(study, std::string(keys::kEnsemble) + "." + keys::ensemble::kRuns)) {
     for (const auto& run : *runs) {
-      const json* q = find_path(run, std::string(keys::ensemble::run::kQuantities) + "." + quantity);
+      const json* q =
+          find_path(run, std::string(keys::ensemble::run::kQuantities) + "." + quantity);
       const auto seconds = number_at(run, keys::ensemble::run::kWallSeconds);
       if (q != nullptr && q->is_number() && seconds) {
         chart.reference.emplace_back(*seconds, q->get<double>() * style.scale);
@@ -137,7 +144,7 @@ bool quantity_vs_cost(const json& study, const std::string& quantity, render::Li
 
 bool has_errors(const json& study, const std::string& quantity) {
   for (const auto& variant : study[keys::kVariants]) {
-    for (const auto& run : variant["runs"]) {
+    for (const auto& run : variant[variant_keys::kRuns]) {
       const json* e = find_path(run, "qoi." + quantity + ".error");
       if (e != nullptr && e->is_number() && e->get<double>() > 0.0) return true;
     }

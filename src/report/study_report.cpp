@@ -16,6 +16,9 @@
 
 namespace sphwall::report {
 
+namespace variant_keys = contract::study::variant;
+namespace run_keys = contract::study::variant::run;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -54,8 +57,7 @@ mstch::node headline(const json& study) {
                              "." + quantity + "." + stats::kMean;
     if (!fit && !number_at(study, mean)) continue;
     t.add_row(style.label);
-    const auto number = [&](const std::string& key, const char* column, double scale,
-                            int digits) {
+    const auto number = [&](const std::string& key, const char* column, double scale, int digits) {
       if (const auto v = number_at(study, key)) t.number(column, *v, {kSource, key}, scale, digits);
     };
     std::string u_key;
@@ -89,13 +91,15 @@ mstch::node headline(const json& study) {
 mstch::node runs_table(const json& study, const fs::path& folder) {
   const std::string primary = study.value("primary_quantity", std::string());
   const FigureStyle style = quantity_style(primary);
-  HeadlineTable t({{"run", "run"},
-                   {"dx", "dx [mm]"},
-                   {"particles", "particles"},
-                   {"threads", "threads"},
-                   {"wall_seconds", "wall time [s]"},
-                   {"value", primary.empty() ? std::string("value")
-                                             : style.label + (style.unit == "-" ? "" : " [" + style.unit + "]")}});
+  HeadlineTable t(
+      {{"run", "run"},
+       {"dx", "dx [mm]"},
+       {"particles", "particles"},
+       {"threads", "threads"},
+       {"wall_seconds", "wall time [s]"},
+       {"value", primary.empty()
+                     ? std::string("value")
+                     : style.label + (style.unit == "-" ? "" : " [" + style.unit + "]")}});
   const auto link = [&](const std::string& run_folder) {
     return fs::exists(folder / run_folder / contract::kReport)
                ? run_folder + "/" + contract::kReport
@@ -103,16 +107,18 @@ mstch::node runs_table(const json& study, const fs::path& folder) {
   };
   const auto variants = study.value(keys::kVariants, json::array());
   for (std::size_t v = 0; v < variants.size(); ++v) {
-    const auto runs = variants[v].value("runs", json::array());
+    const auto runs = variants[v].value(variant_keys::kRuns, json::array());
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const std::string base = fmt::format("{}.{}.runs.{}.", keys::kVariants, v, r);
-      t.add_row(fmt::format("{} dx = {} mm", variants[v].value("name", std::string()),
-                            format_significant(runs[r].value("dx", 0.0) * 1e3, 4)),
-                link(runs[r].value("run_folder", std::string())));
-      for (const auto& [key, scale] :
-           {std::pair<std::string, double>{"dx", 1e3}, {"particles", 1.0}, {"threads", 1.0},
-            {"wall_seconds", 1.0}}) {
-        if (const auto x = number_at(study, base + key)) t.number(key, *x, {kSource, base + key}, scale);
+      t.add_row(fmt::format("{} dx = {} mm", variants[v].value(variant_keys::kName, std::string()),
+                            format_significant(runs[r].value(run_keys::kDx, 0.0) * 1e3, 4)),
+                link(runs[r].value(run_keys::kFolder, std::string())));
+      for (const auto& [key, scale] : {std::pair<std::string, double>{"dx", 1e3},
+                                       {"particles", 1.0},
+                                       {"threads", 1.0},
+                                       {"wall_seconds", 1.0}}) {
+        if (const auto x = number_at(study, base + key))
+          t.number(key, *x, {kSource, base + key}, scale);
       }
       const std::string q = base + "qoi." + primary + ".value";
       if (const auto x = number_at(study, q)) t.number("value", *x, {kSource, q}, style.scale);
@@ -158,10 +164,11 @@ std::string title_of(const json& study, const fs::path& folder) {
   std::string title = fs::path(study.value("scene", std::string("study"))).stem().string();
   double finest = 0.0;
   for (const auto& variant : study.value(keys::kVariants, json::array())) {
-    if (variant.value("name", std::string()) != "baseline") continue;
-    for (const auto& run : variant.value("runs", json::array())) {
-      const fs::path summary = folder / run.value("run_folder", std::string()) / contract::kSummary;
-      const double dx = run.value("dx", 0.0);
+    if (variant.value(variant_keys::kName, std::string()) != variant_keys::kBaseline) continue;
+    for (const auto& run : variant.value(variant_keys::kRuns, json::array())) {
+      const fs::path summary =
+          folder / run.value(run_keys::kFolder, std::string()) / contract::kSummary;
+      const double dx = run.value(run_keys::kDx, 0.0);
       if (!fs::exists(summary) || (finest > 0.0 && dx >= finest)) continue;
       const std::string t = text_at(read_json_file(summary.string()), contract::summary::kTitle);
       if (!t.empty()) {

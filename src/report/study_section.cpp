@@ -16,6 +16,9 @@
 
 namespace sphwall::report {
 
+namespace variant_keys = contract::study::variant;
+namespace run_keys = contract::study::variant::run;
+
 namespace {
 
 // The header of the study table: each column's title and the key its cells show.
@@ -42,9 +45,9 @@ mstch::array study_columns(const std::string& primary) {
 // those of runs that shared the machine.
 std::string side_by_side(const nlohmann::json& study) {
   const int jobs = study.value(contract::study::kJobs, 1);
-  return jobs > 1 ? fmt::format(", {} at a time (each wall time measured with the others running)",
-                                jobs)
-                  : "";
+  return jobs > 1
+             ? fmt::format(", {} at a time (each wall time measured with the others running)", jobs)
+             : "";
 }
 
 // The study's figures that were drawn (study.json "plots"), each with its caption; for a
@@ -56,9 +59,7 @@ mstch::array study_figures(const nlohmann::json& s, const std::string& primary,
     return std::find(drawn.begin(), drawn.end(), file) != drawn.end() &&
            std::filesystem::exists(study / contract::kPlotsFolder / file);
   };
-  const auto src = [&](const char* file) {
-    return to_study + contract::kPlotsFolder + "/" + file;
-  };
+  const auto src = [&](const char* file) { return to_study + contract::kPlotsFolder + "/" + file; };
   std::string name = quantity_style(primary).label;
   if (!name.empty()) name[0] = static_cast<char>(std::tolower(name[0]));
   mstch::array figures;
@@ -66,10 +67,12 @@ mstch::array study_figures(const nlohmann::json& s, const std::string& primary,
     figures.push_back(mstch::map{
         {"src", src(contract::kQuantityVsDxPlot)},
         {"alt", std::string("The quantity against dx")},
-        {"caption", "The " + name + " of each run against its particle spacing; the thin grey "
-                    "lines bound the discretisation uncertainty of the finest run (the GCI band "
-                    "of a monotone series, the band of an oscillating one), the marker at dx = 0 "
-                    "the extrapolated value where the series converges monotonically."}});
+        {"caption",
+         "The " + name +
+             " of each run against its particle spacing; the thin grey "
+             "lines bound the discretisation uncertainty of the finest run (the GCI band "
+             "of a monotone series, the band of an oscillating one), the marker at dx = 0 "
+             "the extrapolated value where the series converges monotonically."}});
   }
   if (has(contract::kQuantityVsCostPlot)) {
     figures.push_back(mstch::map{
@@ -79,16 +82,17 @@ mstch::array study_figures(const nlohmann::json& s, const std::string& primary,
                                 "markers: what each resolution costs.")}});
   }
   if (has(contract::kErrorVsCostPlot)) {
-    figures.push_back(mstch::map{
-        {"src", src(contract::kErrorVsCostPlot)},
-        {"alt", std::string("Error against wall time")},
-        {"caption", std::string("Error of each run against its wall time (log–log).")}});
+    figures.push_back(
+        mstch::map{{"src", src(contract::kErrorVsCostPlot)},
+                   {"alt", std::string("Error against wall time")},
+                   {"caption", std::string("Error of each run against its wall time (log–log).")}});
   } else if (!drawn.empty()) {
     figures.push_back(mstch::map{
         {"src", false},
-        {"caption", "No error-against-cost figure: the " + name + " has no analytical value "
-                    "here and its series does not converge monotonically, so no run has an "
-                    "error to plot; its uncertainty is in the table below."}});
+        {"caption", "No error-against-cost figure: the " + name +
+                        " has no analytical value "
+                        "here and its series does not converge monotonically, so no run has an "
+                        "error to plot; its uncertainty is in the table below."}});
   }
   return figures;
 }
@@ -120,9 +124,9 @@ mstch::node study_section(const fs::path& run_folder) {
   mstch::array rows;
   mstch::array orders;
   bool in_refinement = false;  // this run is one of the refinement's
-  const auto variants = s.value("variants", nlohmann::json::array());
+  const auto variants = s.value(contract::study::kVariants, nlohmann::json::array());
   for (std::size_t v = 0; v < variants.size(); ++v) {
-    const auto& runs = variants[v].at("runs");
+    const auto& runs = variants[v].at(variant_keys::kRuns);
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const std::string base = fmt::format("variants.{}.runs.{}.", v, r);
       mstch::array cells;
@@ -142,17 +146,17 @@ mstch::node study_section(const fs::path& run_folder) {
       add(base + "qoi." + primary + ".value", 1.0);
       add(base + "qoi." + primary + ".error", 1.0);
       const bool this_run =
-          (study / runs[r].value("run_folder", std::string())).lexically_normal() == own;
+          (study / runs[r].value(run_keys::kFolder, std::string())).lexically_normal() == own;
       in_refinement = in_refinement || this_run;
       rows.push_back(mstch::map{
-          {"label", fmt::format("{} {}{}", variants[v].value("name", std::string()),
+          {"label", fmt::format("{} {}{}", variants[v].value(variant_keys::kName, std::string()),
                                 runs[r].value(contract::summary::kKernel, std::string()),
                                 this_run ? " (this run)" : "")},
           {"cells", cells}});
     }
     if (const auto order = number_at(variants[v], "convergence." + primary + ".order")) {
       orders.push_back(fmt::format("{} for {} ({})", format_significant(*order, 3),
-                                   variants[v].value("name", std::string()),
+                                   variants[v].value(variant_keys::kName, std::string()),
                                    text_at(variants[v], "convergence." + primary + ".method")));
     }
   }

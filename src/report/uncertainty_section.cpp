@@ -8,11 +8,14 @@
 #include <vector>
 
 #include "contract/run_folder.hpp"
+#include "contract/study_manifest_keys.hpp"
 #include "report/figure_style.hpp"
 #include "report/json_path.hpp"
 #include "report/number_cell.hpp"
 
 namespace sphwall::report {
+
+namespace variant_keys = contract::study::variant;
 
 namespace {
 
@@ -28,20 +31,19 @@ std::optional<double> seeds_spread(const json& study, const std::string& quantit
 }
 
 // The columns: header, column name.
-const std::pair<const char*, const char*> kColumns[] = {
-    {"quantity", "quantity"},
-    {"finest run", "finest"},
-    {"convergence", un::kKind},
-    {"order p", un::kObservedOrder},
-    {"extrapolated", un::kExtrapolatedValue},
-    {"U", un::kUncertainty},
-    {"band from", un::kBandLow},
-    {"band to", un::kBandHigh},
-    {"GCI fine [%]", un::kGciFine},
-    {"std over seeds", "seeds_std"},
-    {"dominant", "dominant"},
-    {"next halving [s]", next::kWallSeconds},
-    {"error it removes", next::kErrorRemoved}};
+const std::pair<const char*, const char*> kColumns[] = {{"quantity", "quantity"},
+                                                        {"finest run", "finest"},
+                                                        {"convergence", un::kKind},
+                                                        {"order p", un::kObservedOrder},
+                                                        {"extrapolated", un::kExtrapolatedValue},
+                                                        {"U", un::kUncertainty},
+                                                        {"band from", un::kBandLow},
+                                                        {"band to", un::kBandHigh},
+                                                        {"GCI fine [%]", un::kGciFine},
+                                                        {"std over seeds", "seeds_std"},
+                                                        {"dominant", "dominant"},
+                                                        {"next halving [s]", next::kWallSeconds},
+                                                        {"error it removes", next::kErrorRemoved}};
 
 // Which error bar is the larger, in words; empty when one is missing.
 std::string dominant(std::optional<double> discretisation, std::optional<double> seeds) {
@@ -60,13 +62,13 @@ std::string capitalised(std::string text) {
 std::optional<std::string> quantity_fit_path(const json& study, const std::string& quantity,
                                              bool time_step) {
   if (time_step) {
-    const std::string path = std::string(keys::kTimeStep) + "." + keys::time_step::kQuantities +
-                             "." + quantity + ".";
+    const std::string path =
+        std::string(keys::kTimeStep) + "." + keys::time_step::kQuantities + "." + quantity + ".";
     return find_path(study, path + keys::fit::kUncertainty) ? std::optional(path) : std::nullopt;
   }
   const auto variants = study.value(keys::kVariants, json::array());
   for (std::size_t v = 0; v < variants.size(); ++v) {
-    if (variants[v].value("name", std::string()) != "baseline") continue;
+    if (variants[v].value(variant_keys::kName, std::string()) != variant_keys::kBaseline) continue;
     const std::string path =
         fmt::format("{}.{}.{}.{}.", keys::kVariants, v, keys::kConvergence, quantity);
     return find_path(study, path + keys::fit::kUncertainty) ? std::optional(path) : std::nullopt;
@@ -102,8 +104,7 @@ std::string uncertainty_sentence(const json& study, const std::string& quantity,
   const std::string kind = u.value(un::kKind, std::string());
   const auto spacings = u.value(un::kSpacings, std::vector<double>());
   const auto values = u.value(un::kValues, std::vector<double>());
-  const std::string over =
-      time_step ? "the Courant number" : "dx";
+  const std::string over = time_step ? "the Courant number" : "dx";
   const auto spacing = [&](double h) {
     return time_step ? format_significant(h, 3) : format_significant(h * 1e3, 3) + " mm";
   };
@@ -145,13 +146,15 @@ std::string uncertainty_sentence(const json& study, const std::string& quantity,
         "{}: {}, with no discretisation uncertainty: over {} {} the change grows as the "
         "resolution is refined.",
         style.label, shown(finest, 4), over, range));
-    sentences.push_back(fmt::format("The three values span {} to {}, which bounds the error from "
-                                    "below.",
-                                    shown(at(un::kBandLow), 4), shown(at(un::kBandHigh), 4)));
+    sentences.push_back(
+        fmt::format("The three values span {} to {}, which bounds the error from "
+                    "below.",
+                    shown(at(un::kBandLow), 4), shown(at(un::kBandHigh), 4)));
   } else {
-    sentences.push_back(fmt::format("{}: {}, unchanged over {} {}: no discretisation error shows "
-                                    "there.",
-                                    style.label, shown(finest, 4), over, range));
+    sentences.push_back(
+        fmt::format("{}: {}, unchanged over {} {}: no discretisation error shows "
+                    "there.",
+                    style.label, shown(finest, 4), over, range));
   }
   if (const auto spread = seeds_spread(study, quantity)) {
     std::string text = fmt::format("Over the ensemble ({}) its standard deviation is {}",
@@ -168,9 +171,9 @@ std::string uncertainty_sentence(const json& study, const std::string& quantity,
   const std::string next_path = *path + keys::fit::kNextHalving + ".";
   if (const auto seconds = number_at(study, next_path + next::kWallSeconds)) {
     const auto half = number_at(study, next_path + next::kSpacing);
-    std::string text = fmt::format(
-        "Halving {} to {} would take about {} s on this machine (the fitted cost law)", over,
-        half ? spacing(*half) : "—", format_significant(*seconds, 2));
+    std::string text =
+        fmt::format("Halving {} to {} would take about {} s on this machine (the fitted cost law)",
+                    over, half ? spacing(*half) : "—", format_significant(*seconds, 2));
     if (const auto removed = number_at(study, next_path + next::kErrorRemoved)) {
       text += fmt::format(" and remove about {} of error.", shown(removed, 2));
     } else if (kind == kinds::kOscillatory || kind == kinds::kDivergent ||
@@ -194,15 +197,14 @@ mstch::node uncertainty_table(const json& study, const std::string& source, bool
     const std::string base = *path + keys::fit::kUncertainty + ".";
     const FigureStyle style = quantity_style(quantity);
     mstch::array cells;
-    const auto number = [&](const std::string& key, const char* column, double scale,
-                            int digits) {
+    const auto number = [&](const std::string& key, const char* column, double scale, int digits) {
       const auto value = number_at(study, key);
-      cells.push_back(value ? mstch::map{{"cell", in_column(number_cell(*value, {source, key},
-                                                                        scale, digits),
-                                                            column)}}
-                            : mstch::map{{"cell", false},
-                                         {"column", std::string(column)},
-                                         {"text", std::string("—")}});
+      cells.push_back(
+          value
+              ? mstch::map{{"cell",
+                            in_column(number_cell(*value, {source, key}, scale, digits), column)}}
+              : mstch::map{
+                    {"cell", false}, {"column", std::string(column)}, {"text", std::string("—")}});
     };
     const auto text = [&](const char* column, const std::string& shown) {
       cells.push_back(mstch::map{

@@ -21,6 +21,9 @@
 
 namespace sphwall::report {
 
+namespace variant_keys = contract::study::variant;
+namespace run_keys = contract::study::variant::run;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -62,9 +65,9 @@ std::vector<VariantRun> other_variants_at_this_dx(const std::optional<Study>& st
   std::optional<double> dx;
   std::size_t own = variants.size();
   for (std::size_t v = 0; v < variants.size() && !dx; ++v) {
-    for (const json& run : variants[v].value("runs", json::array())) {
-      if (run.value("run_folder", std::string()) == study->run_folder) {
-        dx = run.value("dx", 0.0);
+    for (const json& run : variants[v].value(variant_keys::kRuns, json::array())) {
+      if (run.value(run_keys::kFolder, std::string()) == study->run_folder) {
+        dx = run.value(run_keys::kDx, 0.0);
         own = v;
       }
     }
@@ -72,10 +75,11 @@ std::vector<VariantRun> other_variants_at_this_dx(const std::optional<Study>& st
   if (!dx || *dx <= 0.0) return out;
   for (std::size_t v = 0; v < variants.size(); ++v) {
     if (v == own) continue;
-    const json runs = variants[v].value("runs", json::array());
+    const json runs = variants[v].value(variant_keys::kRuns, json::array());
     for (std::size_t r = 0; r < runs.size(); ++r) {
-      if (std::abs(runs[r].value("dx", 0.0) - *dx) > 1e-9 * *dx) continue;
-      out.push_back({fmt::format("variant_{}", v), variants[v].value("name", std::string()),
+      if (std::abs(runs[r].value(run_keys::kDx, 0.0) - *dx) > 1e-9 * *dx) continue;
+      out.push_back({fmt::format("variant_{}", v),
+                     variants[v].value(variant_keys::kName, std::string()),
                      fmt::format("{}.{}.runs.{}", contract::study::kVariants, v, r)});
     }
   }
@@ -85,10 +89,13 @@ std::vector<VariantRun> other_variants_at_this_dx(const std::optional<Study>& st
 // The columns: each row's label, its value and unit, the study's error bars of a figure, the
 // same figure in the study's other variants at this dx, a check's limit, and the verdict.
 HeadlineTable verdict_table(const std::vector<VariantRun>& variants) {
-  std::vector<std::pair<std::string, std::string>> columns = {
-      {"figure", "figure"},         {"value", "value"},      {"unit", "unit"},
-      {"uncertainty", "± U over dx"}, {"band_low", "band over dx: from"}, {"band_high", "to"},
-      {"seeds_std", "std over seeds"}};
+  std::vector<std::pair<std::string, std::string>> columns = {{"figure", "figure"},
+                                                              {"value", "value"},
+                                                              {"unit", "unit"},
+                                                              {"uncertainty", "± U over dx"},
+                                                              {"band_low", "band over dx: from"},
+                                                              {"band_high", "to"},
+                                                              {"seeds_std", "std over seeds"}};
   for (const VariantRun& v : variants) columns.emplace_back(v.column, v.name + ", same dx");
   columns.emplace_back("limit", "limit");
   columns.emplace_back("verdict", "verdict");
@@ -181,8 +188,8 @@ std::vector<double> wall_rows(HeadlineTable& t, const json& s, const std::option
   if (find_path(s, keys::kWall) == nullptr) return spacings;
   const auto max_x = number_at(s, at(keys::kWall, w::kMaxAbsDisplacementX));
   const auto max_tilt = number_at(s, at(keys::kWall, w::kMaxAbsTilt));
-  if (figure_row(t, s, "final wall displacement u_x", at(keys::kWall, w::kFinalDisplacementX),
-                 "mm", 1e3)) {
+  if (figure_row(t, s, "final wall displacement u_x", at(keys::kWall, w::kFinalDisplacementX), "mm",
+                 1e3)) {
     if (study) {
       const std::string quantity = std::string("wall_") + w::kFinalDisplacementX;
       spacings = study_cells(t, *study, quantity);
@@ -216,8 +223,8 @@ std::vector<double> wall_rows(HeadlineTable& t, const json& s, const std::option
                              format_significant(1e3 * kRestSpeedMPerS, 3)),
                  at(keys::kWall, w::kRestTime), "s", 1.0, 3)) {
     t.text("verdict", "at rest", "verdict pass");
-  } else if (figure_row(t, s, "horizontal velocity at the end",
-                        at(keys::kWall, w::kFinalVelocityX), "mm/s", 1e3, 3)) {
+  } else if (figure_row(t, s, "horizontal velocity at the end", at(keys::kWall, w::kFinalVelocityX),
+                        "mm/s", 1e3, 3)) {
     t.text("verdict", "still moving", "verdict fail");
   }
   return spacings;
@@ -255,7 +262,8 @@ void unit_limit_row(HeadlineTable& t, const json& s, const std::string& label,
 // bearing of a wall on soil, and the wall's factors under the at-rest thrusts.
 bool design_rows(HeadlineTable& t, const json& s) {
   const json* d = find_path(s, keys::kDesignChecks);
-  if (d == nullptr || !d->is_object() || text_at(*d, design::kStatus) == design::status::kNotComputed)
+  if (d == nullptr || !d->is_object() ||
+      text_at(*d, design::kStatus) == design::status::kNotComputed)
     return false;
   const std::string g = design_gravity_text(*d);
   check_row(t, s, "sliding F_s at " + g, design::kSlidingFactor, design::kSlidingMinimum,
@@ -277,8 +285,7 @@ bool design_rows(HeadlineTable& t, const json& s) {
   const std::string bearing = at(keys::kDesignChecks, design::kBearing);
   if (number_at(s, keys::path(bearing, design::bearing::kFactor))) {
     unit_limit_row(t, s, "bearing resistance R/V at " + g + " (EN 1997-1 Annex D)",
-                   keys::path(bearing, design::bearing::kFactor), "yields below 1", "pass",
-                   "fail");
+                   keys::path(bearing, design::bearing::kFactor), "yields below 1", "pass", "fail");
     unit_limit_row(t, s, "bearing R/V under the at-rest thrust (K0)",
                    keys::path(bearing, design::bearing::kAtRestFactor), "yields below 1",
                    "carries at rest", "yields");
@@ -290,13 +297,12 @@ bool design_rows(HeadlineTable& t, const json& s) {
                  at(keys::kDesignChecks, design::kAtRestOverturningFactor), "moves below 1",
                  "stands at rest", "moves");
   namespace el = design::elastic;
-  const std::string elastic = keys::path(at(keys::kDesignChecks, design::kElasticAtRest),
-                                         el::kFrictional);
+  const std::string elastic =
+      keys::path(at(keys::kDesignChecks, design::kElasticAtRest), el::kFrictional);
   unit_limit_row(t, s, "sliding F_s under the elastic ground's at-rest thrust",
                  keys::path(elastic, el::kSliding), "moves below 1", "stands at rest", "moves");
   unit_limit_row(t, s, "overturning F_t under the elastic ground's at-rest thrust",
-                 keys::path(elastic, el::kOverturning), "moves below 1", "stands at rest",
-                 "moves");
+                 keys::path(elastic, el::kOverturning), "moves below 1", "stands at rest", "moves");
   return true;
 }
 
@@ -331,8 +337,8 @@ void paper_rows(HeadlineTable& t, const json& s) {
   const auto ratio_row = [&](const std::string& label, const char* name) {
     if (!figure_row(t, s, label, p(name), "-", 1.0, 3)) return;
     const double r = *number_at(s, p(name));
-    const bool within =
-        r > 0.0 && r <= contract::kPaperAgreementFactor && r >= 1.0 / contract::kPaperAgreementFactor;
+    const bool within = r > 0.0 && r <= contract::kPaperAgreementFactor &&
+                        r >= 1.0 / contract::kPaperAgreementFactor;
     t.text("verdict", fmt::format("{} a factor {}", within ? "within" : "beyond",
                                   format_significant(contract::kPaperAgreementFactor, 3)));
   };
@@ -374,8 +380,8 @@ mstch::node verdict_section(const json& summary, const fs::path& run_folder) {
   if (study) {
     if (const std::string where = ensemble_measured_at(study->manifest); !where.empty()) {
       std::string text = "The std over seeds is measured over " + where;
-      const auto seeds_dx = number_at(study->manifest, keys::path(contract::study::kEnsemble,
-                                                                  contract::study::ensemble::kDx));
+      const auto seeds_dx = number_at(
+          study->manifest, keys::path(contract::study::kEnsemble, contract::study::ensemble::kDx));
       const auto dx = number_at(summary, keys::kDx);
       if (seeds_dx && dx && std::abs(*dx - *seeds_dx) > 1e-9 * *seeds_dx) {
         text += fmt::format(", not at this run's dx = {}", millimetres(*dx));
@@ -395,8 +401,8 @@ mstch::node verdict_section(const json& summary, const fs::path& run_folder) {
       std::string text = fmt::format("{} moves it {}{} %", v.name, change < 0.0 ? "−" : "+",
                                      format_significant(std::abs(change), 2));
       if (const auto fit = quantity_fit_path(study->manifest, quantity, false)) {
-        const auto u = number_at(study->manifest, *fit + contract::study::fit::kUncertainty + "." +
-                                                      un::kUncertainty);
+        const auto u = number_at(
+            study->manifest, *fit + contract::study::fit::kUncertainty + "." + un::kUncertainty);
         if (u && *u > 0.0) {
           text += fmt::format(", {} times U", format_significant(std::abs(*x - *own) / *u, 2));
         }
@@ -415,11 +421,11 @@ mstch::node verdict_section(const json& summary, const fs::path& run_folder) {
     note(text);
   }
   if (checks) {
-    note("The checks are those of limit equilibrium on the scene as built (section Limit "
-         "equilibrium below), at the design g, the schedule's largest.");
+    note(
+        "The checks are those of limit equilibrium on the scene as built (section Limit "
+        "equilibrium below), at the design g, the schedule's largest.");
   }
-  const std::string source =
-      text_at(summary, at(keys::kPaperComparison, keys::paper::kSource));
+  const std::string source = text_at(summary, at(keys::kPaperComparison, keys::paper::kSource));
   if (!source.empty()) note("Published: " + source + ".");
   return mstch::map{{"table", table.context()}, {"notes", notes}};
 }

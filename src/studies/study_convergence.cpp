@@ -7,8 +7,13 @@
 
 #include "checks/convergence.hpp"
 #include "contract/run_folder.hpp"
+#include "contract/study_manifest_keys.hpp"
 
 namespace sphwall {
+
+namespace variant_keys = contract::study::variant;
+namespace run_keys = contract::study::variant::run;
+namespace qoi_keys = contract::study::variant::run::quantity;
 
 namespace {
 
@@ -35,8 +40,8 @@ json next_halving(const DiscretisationUncertainty& u, const std::optional<CostLa
             {study::next_halving::kWallSeconds, law->at(0.5 * finest)},
             {study::next_halving::kErrorRemoved, nullptr}};
   if (u.kind == ConvergenceKind::Monotone && u.extrapolated_value) {
-    j[study::next_halving::kErrorRemoved] = std::abs(*u.extrapolated_value - u.values[0]) *
-                                            (1.0 - std::pow(2.0, -*u.observed_order));
+    j[study::next_halving::kErrorRemoved] =
+        std::abs(*u.extrapolated_value - u.values[0]) * (1.0 - std::pow(2.0, -*u.observed_order));
   }
   return j;
 }
@@ -84,15 +89,16 @@ std::optional<CostLaw> fit_cost_law(const std::vector<double>& h, const std::vec
 void fit_variant(json& variant) {
   std::map<std::string, std::vector<std::pair<std::size_t, double>>> values;  // run → value
   std::map<std::string, std::optional<double>> exact;
-  auto& runs = variant["runs"];
+  auto& runs = variant[variant_keys::kRuns];
   std::vector<double> dx_done, seconds;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     if (!completed(runs[k])) continue;
-    dx_done.push_back(runs[k]["dx"].get<double>());
+    dx_done.push_back(runs[k][run_keys::kDx].get<double>());
     seconds.push_back(runs[k][summary::kWallSeconds].get<double>());
-    for (const auto& [name, q] : runs[k]["qoi"].items()) {
-      values[name].push_back({k, q["value"].get<double>()});
-      exact[name] = q["exact"].is_null() ? std::nullopt : std::optional<double>(q["exact"]);
+    for (const auto& [name, q] : runs[k][run_keys::kQuantities].items()) {
+      values[name].push_back({k, q[qoi_keys::kValue].get<double>()});
+      exact[name] =
+          q[qoi_keys::kExact].is_null() ? std::nullopt : std::optional<double>(q[qoi_keys::kExact]);
     }
   }
   const auto law = fit_cost_law(dx_done, seconds);
@@ -103,7 +109,7 @@ void fit_variant(json& variant) {
   for (const auto& [name, list] : values) {
     std::vector<double> dx, v;
     for (const auto& [k, value] : list) {
-      dx.push_back(runs[k]["dx"].get<double>());
+      dx.push_back(runs[k][run_keys::kDx].get<double>());
       v.push_back(value);
     }
     ConvergenceFit fit;
@@ -115,7 +121,8 @@ void fit_variant(json& variant) {
       fit = fit_richardson(dx, v);
     }
     for (std::size_t m = 0; m < list.size(); ++m) {
-      runs[list[m].first]["qoi"][name]["error"] = number_or_null(fit.errors[m]);
+      runs[list[m].first][run_keys::kQuantities][name][qoi_keys::kError] =
+          number_or_null(fit.errors[m]);
     }
     json entry = fit_to_json(fit);
     const DiscretisationUncertainty u = discretisation_uncertainty(dx, v);
@@ -131,15 +138,16 @@ json fit_time_step(const json& manifest) {
   const auto& variants = manifest[study::kVariants];
   if (variants.empty()) return nullptr;
   double finest = INFINITY;
-  for (const auto& run : variants[0]["runs"]) finest = std::min(finest, run["dx"].get<double>());
+  for (const auto& run : variants[0][variant_keys::kRuns])
+    finest = std::min(finest, run[run_keys::kDx].get<double>());
   std::vector<const json*> at_finest;
   for (const auto& variant : variants) {
-    const auto& overrides = variant["overrides"];
+    const auto& overrides = variant[variant_keys::kOverrides];
     const bool sets_courant_alone =
         overrides.size() == 1 && overrides[0].get<std::string>().rfind("time.cfl=", 0) == 0;
-    if (variant["name"] != "baseline" && !sets_courant_alone) continue;
-    for (const auto& run : variant["runs"]) {
-      if (run["dx"].get<double>() == finest && completed(run)) at_finest.push_back(&run);
+    if (variant[variant_keys::kName] != variant_keys::kBaseline && !sets_courant_alone) continue;
+    for (const auto& run : variant[variant_keys::kRuns]) {
+      if (run[run_keys::kDx].get<double>() == finest && completed(run)) at_finest.push_back(&run);
     }
   }
   std::vector<double> courant, seconds;
@@ -152,12 +160,12 @@ json fit_time_step(const json& manifest) {
   if (courant.size() < 3) return nullptr;
   const auto law = fit_cost_law(courant, seconds);
   json quantities = json::object();
-  for (const auto& [name, q] : (*at_finest[0])["qoi"].items()) {
+  for (const auto& [name, q] : (*at_finest[0])[run_keys::kQuantities].items()) {
     std::vector<double> c, v;
     for (const json* run : at_finest) {
-      if (!(*run)["qoi"].contains(name)) continue;
+      if (!(*run)[run_keys::kQuantities].contains(name)) continue;
       c.push_back((*run)[summary::kCfl].get<double>());
-      v.push_back((*run)["qoi"][name]["value"].get<double>());
+      v.push_back((*run)[run_keys::kQuantities][name][qoi_keys::kValue].get<double>());
     }
     const DiscretisationUncertainty u = discretisation_uncertainty(c, v);
     quantities[name] = {{study::fit::kUncertainty, to_json(u)},
