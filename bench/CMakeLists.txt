@@ -37,3 +37,12 @@ add_dependencies(solver_bench sphwall_version)
 add_executable(parallel_region_bench parallel_region_bench.cpp)
 target_compile_options(parallel_region_bench PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
 target_link_libraries(parallel_region_bench PRIVATE sphwall_everything benchmark::benchmark)
+
+# The pair passes of a scene in cycles a pair, beside the same passes with their partners in
+# cache (their arithmetic) and the rows and partner fields streamed alone (their loads).
+add_executable(pair_loop_bench pair_loop_bench.cpp machine_info.cpp)
+target_compile_options(pair_loop_bench PRIVATE -Wall -Wextra -Wpedantic ${SPHWALL_WARNING_EXCEPTIONS})
+target_link_libraries(pair_loop_bench PRIVATE sphwall_everything)
+target_include_directories(pair_loop_bench PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(pair_loop_bench PRIVATE SPHWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(pair_loop_bench sphwall_version)
