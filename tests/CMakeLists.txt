@@ -75,6 +75,7 @@ add_executable(command_tests
   solver/test_health_checks.cpp
   checks/test_geostatic_column.cpp
   studies/test_study.cpp
+  studies/test_study_reference_run.cpp
   cases/test_fos_cases.cpp
   cases/test_paper_cases.cpp
   cases/test_soil_cases.cpp

@@ -18,7 +18,9 @@ void plot_error_vs_cost(const nlohmann::json& study, const std::string& quantity
     for (const auto& run : variant["runs"]) {
       if (!run["qoi"].contains(quantity)) continue;
       const auto& error = run["qoi"][quantity]["error"];
-      const double seconds = run[contract::summary::kWallSeconds].get<double>();
+      // A run carried into the study (--reference-run) has no wall time of the study's.
+      const auto& wall = run[contract::summary::kWallSeconds];
+      const double seconds = wall.is_number() ? wall.get<double>() : 0.0;
       if (!error.is_number() || !(error.get<double>() > 0.0) || !(seconds > 0.0)) continue;
       if (baseline) {
         chart.x.push_back(seconds);

@@ -116,6 +116,11 @@ int main(int argc, char** argv) {
                         "also run the refinement with a setting changed: key=v1,v2 (h_over_dx, "
                         "cfl, kernel or any dotted key)");
   study_cmd->add_option("--set", study.overrides, "override a scene value in every run");
+  study_cmd->add_option(
+      "--reference-run", study.reference_runs,
+      "the folder of a finished run of the scene at a dx not in --refine (e.g. one too long to "
+      "repeat), counted in the refinement without running it; it counts only if its "
+      "scene.resolved.toml is the study's at its dx");
   study_cmd
       ->add_option("--jobs", study.jobs,
                    "runs at a time (default 1, in this process; more: each a `sphwall run` "

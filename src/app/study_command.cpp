@@ -11,12 +11,13 @@
 
 #include "app/run_command.hpp"
 #include "app/study_ensemble.hpp"
+#include "app/study_reference_runs.hpp"
 #include "app/study_runs.hpp"
 #include "contract/study_manifest_keys.hpp"
 #include "core/atomic_file.hpp"
 #include "report/study_plots.hpp"
 #include "studies/study_convergence.hpp"
-#include "studies/study_quantities.hpp"
+#include "studies/study_run_entry.hpp"
 
 namespace sphwall {
 
@@ -157,6 +158,7 @@ void mark_run_summaries(const StudyOptions& o, const json& study) {
   namespace s = contract::study;
   for (const auto& variant : study[s::kVariants]) {
     for (const auto& run : variant[variant_keys::kRuns]) {
+      if (run.contains(run_keys::kReference)) continue;  // not the study's folder to write
       const auto file = o.output / run[run_keys::kFolder].get<std::string>() / contract::kSummary;
       json summary = read_json(file);
       if (!summary.is_object()) continue;
@@ -258,6 +260,9 @@ int study_command(const StudyOptions& o) {
     }
   }
 
+  std::vector<ReferenceRun> reference_runs;
+  if (const int code = read_reference_runs(o, spacings, reference_runs); code != kOk) return code;
+
   // Every run first (the ensemble at --ensemble-dx, else the refinement's finest spacing, else
   // the scene's own), then the study from their summaries.
   std::vector<StudyRun> runs;
@@ -286,32 +291,13 @@ int study_command(const StudyOptions& o) {
               {variant_keys::kRuns, json::array()}};
     for (double dx : spacings) {
       const std::string folder = refinement_run(o, variant, dx).folder;
-      // The run's figures under the summary's keys ("particles": its soil particles).
-      const json s = read_json(o.output / folder / contract::kSummary);
-      json r = {{run_keys::kDx, dx},
-                {run_keys::kFolder, folder},
-                {summary::kStatus, s.value(summary::kStatus, "missing")},
-                {summary::kHOverDx, s.value(summary::kHOverDx, 0.0)},
-                {summary::kKernel, s.value(summary::kKernel, "")},
-                {run_keys::kParticles,
-                 s[summary::kParticles].value(summary::particles::kSoil, std::size_t{0})},
-                {summary::kSteps, s.value(summary::kSteps, std::size_t{0})},
-                {summary::kWallSeconds, s.value(summary::kWallSeconds, 0.0)},
-                {summary::kLoopSeconds, s.value(summary::kLoopSeconds, 0.0)},
-                {summary::kThreads, s.value(summary::kThreads, 0)},
-                {summary::kParticleStepsPerSecond, s.value(summary::kParticleStepsPerSecond, 0.0)}};
-      r[summary::kCfl] = s.value(summary::kCfl, 0.0);
-      json qoi = json::object();
-      for (const Quantity& q : study_quantities(s)) {
-        if (std::find(quantity_order.begin(), quantity_order.end(), q.name) ==
-            quantity_order.end()) {
-          quantity_order.push_back(q.name);
-        }
-        qoi[q.name] = {{qoi_keys::kValue, q.value},
-                       {qoi_keys::kExact, q.exact ? json(*q.exact) : json(nullptr)}};
+      v[variant_keys::kRuns].push_back(study_run_entry(
+          dx, folder, read_json(o.output / folder / contract::kSummary), quantity_order));
+    }
+    if (variant.name == variant_keys::kBaseline) {
+      for (const ReferenceRun& r : reference_runs) {
+        v[variant_keys::kRuns].push_back(reference_run_entry(r, quantity_order));
       }
-      r[run_keys::kQuantities] = qoi;
-      v[variant_keys::kRuns].push_back(r);
     }
     fit_variant(v);
     study[contract::study::kVariants].push_back(v);
@@ -346,9 +332,21 @@ int study_command(const StudyOptions& o) {
                "error");
     for (const auto& r : v[variant_keys::kRuns]) {
       const json q = r[run_keys::kQuantities].value(primary, json::object());
+      if (r.contains(run_keys::kReference)) {
+        namespace ref = run_keys::reference;
+        const json& from = r[run_keys::kReference];
+        fmt::print("  (carried in: {}, build {}{})\n", from[ref::kSource].get<std::string>(),
+                   from[ref::kBuild].get<std::string>(),
+                   from[ref::kSceneMatches].get<bool>()
+                       ? ""
+                       : "; not counted, its scene differs at " +
+                             from[ref::kFirstDifference].get<std::string>());
+      }
       fmt::print("  {:>10.4g} {:>10} {:>10.3g} {:>12.4g} {:>12.4g}\n",
                  r[run_keys::kDx].get<double>(), r[run_keys::kParticles].get<std::size_t>(),
-                 r[summary::kWallSeconds].get<double>(), q.value(qoi_keys::kValue, NAN),
+                 r[summary::kWallSeconds].is_number() ? r[summary::kWallSeconds].get<double>()
+                                                      : NAN,
+                 q.value(qoi_keys::kValue, NAN),
                  q.contains(qoi_keys::kError) && q[qoi_keys::kError].is_number()
                      ? q[qoi_keys::kError].get<double>()
                      : NAN);

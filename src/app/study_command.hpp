@@ -1,5 +1,5 @@
 // sphwall study SCENE --refine dx1,dx2,dx3 [-o DIR] [--vary key=v1,v2,...]... [--set k=v]...
-//   [--jobs N] [--threads T]
+//   [--jobs N] [--threads T] [--reference-run DIR]...
 // sphwall study SCENE --ensemble N [--perturbation A] [--ensemble-dx DX] [--refine ...] [-o DIR]
 //   [--set k=v]...
 // What accuracy costs in time: the scene run at several resolutions (each a normal run folder
@@ -11,7 +11,9 @@
 // finest dx (the scene's own without --refine; --ensemble-dx another), seeds 1..N of the
 // lattice perturbation, under DIR/ensemble/seed_K/, and the spread of each quantity over them
 // in study.json's "ensemble" (app/study_ensemble.hpp). With --jobs N the runs go N at a time,
-// each a `sphwall run` process (app/study_runs.hpp): the same runs, the same results.
+// each a `sphwall run` process (app/study_runs.hpp): the same runs, the same results. With
+// --reference-run DIR, a finished run of the scene at another dx joins the baseline's
+// refinement without running again (app/study_reference_runs.hpp).
 #pragma once
 
 #include <filesystem>
@@ -30,6 +32,9 @@ struct StudyOptions {
   std::optional<double> ensemble_dx;  // the ensemble's dx (m); none: the finest of --refine
   std::vector<std::string> vary;      // "key=v1,v2" (short keys: h_over_dx, cfl, kernel)
   std::vector<std::string> overrides;
+  // --reference-run DIR: finished runs of the scene carried into the baseline's refinement
+  // (app/study_reference_runs.hpp)
+  std::vector<std::filesystem::path> reference_runs;
   int threads = 0;  // per run; 0: auto (one run at a time) or the cores shared out (--jobs)
   int jobs = 1;     // runs at a time: 1 in this process, more as `sphwall run` processes
   bool quiet = false;

@@ -33,6 +33,19 @@ namespace run {
 inline constexpr char kDx[] = "dx";                // m
 inline constexpr char kFolder[] = "run_folder";    // relative to study.json
 inline constexpr char kParticles[] = "particles";  // the run's soil particles
+// A run the study did not run but carried in (sphwall study --reference-run DIR), absent for
+// its own runs: its kFolder is "" and its wall_seconds null (neither is the study's).
+inline constexpr char kReference[] = "reference_run";
+namespace reference {
+inline constexpr char kSource[] = "source";  // DIR, as given
+inline constexpr char kBuild[] = "build";    // the build that ran it (its summary's git_sha)
+inline constexpr char kDate[] = "date";      // when it finished (its summary's date)
+// Whether its scene.resolved.toml is the study's scene at its dx, line for line; when not, the
+// first line that differs, and the run's status is kSceneDiffers (no fit counts it).
+inline constexpr char kSceneMatches[] = "scene_matches";
+inline constexpr char kFirstDifference[] = "first_difference";
+inline constexpr char kSceneDiffers[] = "scene_differs";
+}  // namespace reference
 // Beside these, the run's figures under the summary's keys (summary_keys.hpp: status, steps,
 // wall_seconds, ...).
 inline constexpr char kQuantities[] = "qoi";  // name → the block below

@@ -30,7 +30,8 @@ std::string axis_title(const FigureStyle& style) {
   return style.unit == "-" ? style.label : style.label + " [" + style.unit + "]";
 }
 
-// (x, value) of each completed run of `variant` that recorded `quantity`, x read by `x_of`.
+// (x, value) of each completed run of `variant` that recorded `quantity`, x read by `x_of`
+// (none: the run has no such x, as a carried-in run has no wall time of the study's).
 template <class X>
 std::vector<std::pair<double, double>> points(const json& variant, const std::string& quantity,
                                               double scale, X x_of) {
@@ -38,7 +39,9 @@ std::vector<std::pair<double, double>> points(const json& variant, const std::st
   for (const auto& run : variant[variant_keys::kRuns]) {
     if (run[contract::summary::kStatus] != contract::summary::status::kCompleted) continue;
     if (!run[run_keys::kQuantities].contains(quantity)) continue;
-    out.emplace_back(x_of(run),
+    const std::optional<double> x = x_of(run);
+    if (!x) continue;
+    out.emplace_back(*x,
                      run[run_keys::kQuantities][quantity][qoi_keys::kValue].get<double>() * scale);
   }
   std::sort(out.begin(), out.end());
@@ -91,7 +94,8 @@ bool quantity_vs_dx(const json& study, const std::string& quantity, render::Line
   const FigureStyle style = quantity_style(quantity);
   const auto end = variant_lines(
       study, quantity, "dx [mm]", "the particle spacing",
-      [](const json& run) { return run[run_keys::kDx].get<double>() * 1e3; }, chart);
+      [](const json& run) { return std::optional(run[run_keys::kDx].get<double>() * 1e3); },
+      chart);
   if (!end) return false;
   const double dx_end = *end;
   const json* u = find_path(study, keys::kVariants);
@@ -123,7 +127,7 @@ bool quantity_vs_cost(const json& study, const std::string& quantity, render::Li
   const FigureStyle style = quantity_style(quantity);
   const auto end = variant_lines(
       study, quantity, "wall time [s]", "cost",
-      [](const json& run) { return run[contract::summary::kWallSeconds].get<double>(); }, chart);
+      [](const json& run) { return number_at(run, contract::summary::kWallSeconds); }, chart);
   if (!end) return false;
   if (const json* runs =
           find_path(study, std::string(keys::kEnsemble) + "." + keys::ensemble::kRuns)) {

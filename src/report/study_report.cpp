@@ -37,6 +37,18 @@ std::string dominant(const json& study, const std::string& u_key, const std::str
   return *u > *s ? "discretisation" : "seeds";
 }
 
+// The baseline's runs carried in with --reference-run.
+std::size_t carried_in_runs(const json& study) {
+  std::size_t n = 0;
+  for (const auto& variant : study.value(keys::kVariants, json::array())) {
+    if (variant.value(variant_keys::kName, std::string()) != variant_keys::kBaseline) continue;
+    for (const auto& run : variant.value(variant_keys::kRuns, json::array())) {
+      n += run.contains(run_keys::kReference) ? 1 : 0;
+    }
+  }
+  return n;
+}
+
 // The first table: a row a study quantity.
 mstch::node headline(const json& study) {
   HeadlineTable t({{"quantity", "quantity"},
@@ -101,7 +113,7 @@ mstch::node runs_table(const json& study, const fs::path& folder) {
                      ? std::string("value")
                      : style.label + (style.unit == "-" ? "" : " [" + style.unit + "]")}});
   const auto link = [&](const std::string& run_folder) {
-    return fs::exists(folder / run_folder / contract::kReport)
+    return !run_folder.empty() && fs::exists(folder / run_folder / contract::kReport)
                ? run_folder + "/" + contract::kReport
                : std::string();
   };
@@ -110,8 +122,9 @@ mstch::node runs_table(const json& study, const fs::path& folder) {
     const auto runs = variants[v].value(variant_keys::kRuns, json::array());
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const std::string base = fmt::format("{}.{}.runs.{}.", keys::kVariants, v, r);
-      t.add_row(fmt::format("{} dx = {} mm", variants[v].value(variant_keys::kName, std::string()),
-                            format_significant(runs[r].value(run_keys::kDx, 0.0) * 1e3, 4)),
+      t.add_row(fmt::format("{} dx = {} mm{}", variants[v].value(variant_keys::kName, std::string()),
+                            format_significant(runs[r].value(run_keys::kDx, 0.0) * 1e3, 4),
+                            reference_run_note(runs[r])),
                 link(runs[r].value(run_keys::kFolder, std::string())));
       for (const auto& [key, scale] : {std::pair<std::string, double>{"dx", 1e3},
                                        {"particles", 1.0},
@@ -192,6 +205,9 @@ fs::path write_study_report(const fs::path& folder) {
   }
   const auto refine = study.value("refine", std::vector<double>());
   std::string kind = fmt::format("{} resolution{}", refine.size(), refine.size() == 1 ? "" : "s");
+  if (const std::size_t carried = carried_in_runs(study); carried > 0) {
+    kind += fmt::format(" run here and {} carried in", carried);
+  }
   if (const std::string where = ensemble_measured_at(study); !where.empty()) {
     kind += ", an ensemble of " + where;
     notes.push_back(mstch::map{
@@ -202,6 +218,9 @@ fs::path write_study_report(const fs::path& folder) {
         {"text", std::string("U and the band over dx are those of the three finest runs (Celik "
                              "et al. 2008, docs/method.md §27): none where the series diverges, "
                              "whose band then bounds the error from below.")}});
+  }
+  if (const std::string carried = reference_runs_sentence(study); !carried.empty()) {
+    notes.push_back(mstch::map{{"text", carried}});
   }
   const mstch::array plots = figures(study, folder);
   mstch::map page{

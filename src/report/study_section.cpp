@@ -149,9 +149,9 @@ mstch::node study_section(const fs::path& run_folder) {
           (study / runs[r].value(run_keys::kFolder, std::string())).lexically_normal() == own;
       in_refinement = in_refinement || this_run;
       rows.push_back(mstch::map{
-          {"label", fmt::format("{} {}{}", variants[v].value(variant_keys::kName, std::string()),
+          {"label", fmt::format("{} {}{}{}", variants[v].value(variant_keys::kName, std::string()),
                                 runs[r].value(contract::summary::kKernel, std::string()),
-                                this_run ? " (this run)" : "")},
+                                this_run ? " (this run)" : "", reference_run_note(runs[r]))},
           {"cells", cells}});
     }
     if (const auto order = number_at(variants[v], "convergence." + primary + ".order")) {

@@ -16,6 +16,7 @@
 namespace sphwall::report {
 
 namespace variant_keys = contract::study::variant;
+namespace run_keys = contract::study::variant::run;
 
 namespace {
 
@@ -74,6 +75,42 @@ std::optional<std::string> quantity_fit_path(const json& study, const std::strin
     return find_path(study, path + keys::fit::kUncertainty) ? std::optional(path) : std::nullopt;
   }
   return std::nullopt;
+}
+
+std::string reference_run_note(const json& run) {
+  namespace ref = run_keys::reference;
+  const json* from = find_path(run, run_keys::kReference);
+  if (from == nullptr || !from->is_object()) return "";
+  std::string note = fmt::format(" (carried in, not run by this study: build {}, {})",
+                                 from->value(ref::kBuild, std::string("unknown")),
+                                 from->value(ref::kDate, std::string("undated")));
+  if (!from->value(ref::kSceneMatches, false)) {
+    note.pop_back();
+    note += "; not counted: its scene differs at " +
+            from->value(ref::kFirstDifference, std::string()) + ")";
+  }
+  return note;
+}
+
+std::string reference_runs_sentence(const json& study) {
+  std::vector<std::string> runs;
+  for (const auto& variant : study.value(keys::kVariants, json::array())) {
+    if (variant.value(variant_keys::kName, std::string()) != variant_keys::kBaseline) continue;
+    for (const auto& run : variant.value(variant_keys::kRuns, json::array())) {
+      const std::string note = reference_run_note(run);
+      if (note.empty()) continue;
+      runs.push_back(fmt::format("dx = {} mm{}",
+                                 format_significant(run.value(run_keys::kDx, 0.0) * 1e3, 4),
+                                 note));
+    }
+  }
+  if (runs.empty()) return "";
+  std::string text = runs.size() == 1 ? "The run at " : "The runs at ";
+  for (std::size_t k = 0; k < runs.size(); ++k) text += (k ? "; " : "") + runs[k];
+  return text + (runs.size() == 1 ? " was" : " were") +
+         " carried into the refinement from a finished run (sphwall study --reference-run): "
+         "where its scene is this study's at its dx it counts as if this study had run it, with "
+         "the physics of the build named.";
 }
 
 std::string ensemble_std_key(const std::string& quantity) {

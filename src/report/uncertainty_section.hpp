@@ -30,6 +30,15 @@ std::string uncertainty_sentence(const nlohmann::json& study, const std::string&
 std::optional<std::string> quantity_fit_path(const nlohmann::json& study,
                                              const std::string& quantity, bool time_step);
 
+// A run of the refinement carried in with --reference-run (app/study_reference_runs.hpp), in
+// words after its dx: " (carried in, not run by this study: build B, date D)", with "; not
+// counted: its scene differs at ..." where it does not count; empty for the study's own runs.
+std::string reference_run_note(const nlohmann::json& run);
+
+// A sentence naming every carried-in run of the baseline's refinement and the build that ran
+// it, for the reports that show the band it enters; empty when the study carried none in.
+std::string reference_runs_sentence(const nlohmann::json& study);
+
 // Where study.json holds the standard deviation of `quantity` over the ensemble's seeds.
 std::string ensemble_std_key(const std::string& quantity);
 

@@ -375,6 +375,9 @@ mstch::node verdict_section(const json& summary, const fs::path& run_folder) {
         dx && std::abs(*dx - spacings.front()) > 1e-9 * spacings.front()) {
       text += fmt::format(" This run is at dx = {}.", millimetres(*dx));
     }
+    if (const std::string carried = reference_runs_sentence(study->manifest); !carried.empty()) {
+      text += " " + carried;
+    }
     note(text);
   }
   if (study) {

@@ -93,8 +93,11 @@ void fit_variant(json& variant) {
   std::vector<double> dx_done, seconds;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     if (!completed(runs[k])) continue;
-    dx_done.push_back(runs[k][run_keys::kDx].get<double>());
-    seconds.push_back(runs[k][summary::kWallSeconds].get<double>());
+    // The cost law counts the runs the study timed (a carried-in run's time is null).
+    if (runs[k][summary::kWallSeconds].is_number()) {
+      dx_done.push_back(runs[k][run_keys::kDx].get<double>());
+      seconds.push_back(runs[k][summary::kWallSeconds].get<double>());
+    }
     for (const auto& [name, q] : runs[k][run_keys::kQuantities].items()) {
       values[name].push_back({k, q[qoi_keys::kValue].get<double>()});
       exact[name] =
@@ -138,8 +141,10 @@ json fit_time_step(const json& manifest) {
   const auto& variants = manifest[study::kVariants];
   if (variants.empty()) return nullptr;
   double finest = INFINITY;
+  // The study's own runs: a carried-in run (--reference-run) has no variant beside it.
+  const auto own = [](const json& run) { return !run.contains(run_keys::kReference); };
   for (const auto& run : variants[0][variant_keys::kRuns])
-    finest = std::min(finest, run[run_keys::kDx].get<double>());
+    if (own(run)) finest = std::min(finest, run[run_keys::kDx].get<double>());
   std::vector<const json*> at_finest;
   for (const auto& variant : variants) {
     const auto& overrides = variant[variant_keys::kOverrides];
@@ -147,7 +152,8 @@ json fit_time_step(const json& manifest) {
         overrides.size() == 1 && overrides[0].get<std::string>().rfind("time.cfl=", 0) == 0;
     if (variant[variant_keys::kName] != variant_keys::kBaseline && !sets_courant_alone) continue;
     for (const auto& run : variant[variant_keys::kRuns]) {
-      if (run[run_keys::kDx].get<double>() == finest && completed(run)) at_finest.push_back(&run);
+      if (own(run) && run[run_keys::kDx].get<double>() == finest && completed(run))
+        at_finest.push_back(&run);
     }
   }
   std::vector<double> courant, seconds;
