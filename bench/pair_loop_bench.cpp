@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_arguments.hpp"
 #include "core/parallel.hpp"
 #include "machine_info.hpp"
 #include "model/catalogue.hpp"
@@ -49,12 +50,9 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++k];
-    };
+  for (bench::BenchArguments args(argc, argv); args.next();) {
+    const std::string& a = args.option();
+    const auto value = [&] { return args.value(); };
     if (a == "--scene") o.scene = value();
     else if (a == "--dx") o.dx = std::stod(value());
     else if (a == "--threads") o.threads = std::stoi(value());

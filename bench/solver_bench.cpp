@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_arguments.hpp"
 #include "machine_info.hpp"
 #include "solver_case.hpp"
 
@@ -54,12 +55,9 @@ std::vector<T> parse_list(const std::string& text) {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++k];
-    };
+  for (sphwall::bench::BenchArguments args(argc, argv); args.next();) {
+    const std::string& a = args.option();
+    const auto value = [&] { return args.value(); };
     if (a == "--out") o.out = value();
     else if (a == "--scene") o.scene = value();
     else if (a == "--particles") o.particles = parse_list<std::size_t>(value());
