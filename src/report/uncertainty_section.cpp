@@ -165,10 +165,22 @@ std::string uncertainty_sentence(const json& study, const std::string& quantity,
   if (kind == kinds::kMonotone) {
     sentences.push_back(fmt::format("{}: {} ± {} from the discretisation over {} {}.", style.label,
                                     shown(finest, 4), shown(U), over, range));
-    sentences.push_back(fmt::format(
-        "It converges monotonically (observed order {}, extrapolated {}, GCI {} %).",
-        format_significant(*at(un::kObservedOrder), 3), shown(at(un::kExtrapolatedValue), 4),
-        format_significant(100.0 * at(un::kGciFine).value_or(NAN), 2)));
+    const double order = *at(un::kObservedOrder);
+    const std::string gci = format_significant(100.0 * at(un::kGciFine).value_or(NAN), 2);
+    if (order >= 1.0) {
+      sentences.push_back(
+          fmt::format("It converges monotonically (observed order {}, extrapolated {}, GCI {} %).",
+                      format_significant(order, 3), shown(at(un::kExtrapolatedValue), 4), gci));
+    } else {
+      // Below first order the steps barely shrink (ratio 2^−p per halving, eq. 27.5): the
+      // three runs are not yet where the error falls as a power of dx, and the GCI is large.
+      sentences.push_back(fmt::format(
+          "It changes monotonically but converges slowly: the finer halving moves it {} times as "
+          "much as the coarser (observed order {}, below 1), so the three are not yet in the "
+          "asymptotic range (extrapolated {}, GCI {} %).",
+          format_significant(at(un::kConvergenceRatio).value_or(NAN), 2),
+          format_significant(order, 3), shown(at(un::kExtrapolatedValue), 4), gci));
+    }
   } else if (kind == kinds::kFinestAgree || kind == kinds::kOscillatory) {
     sentences.push_back(fmt::format("{}: {} ± {} from the discretisation over {} {}.", style.label,
                                     shown(finest, 4), shown(U), over, range));

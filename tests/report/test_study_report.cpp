@@ -4,6 +4,8 @@
 
 #include "contract/run_folder.hpp"
 #include "report/ensemble_section.hpp"
+#include "report/uncertainty_section.hpp"
+#include "studies/study_convergence.hpp"
 #include "report_checks.hpp"
 #include "run_command.hpp"
 
@@ -158,6 +160,37 @@ TEST(EnsembleSentence, QuotesMeanAndStdOrTheBand) {
                                {"verdict", "reproducible"}};
   EXPECT_EQ(report::ensemble_sentence("wall_max_abs_tilt_deg", tilt),
             "Wall tilt 1.5 ± 0.01° over 3 seeds (0.67 %): reproducible.");
+}
+
+// The sentence of a monotone series says whether it is in the asymptotic range: with the
+// default case's measured final displacements (docs/validation.md: 4.666 / 4.576 / 4.499 mm at
+// dx 0.1 / 0.05 / 0.025 m, Celik's p = 0.225 and ratio 0.86) it converges slowly; with
+// φ = 4 + 100 h², of order 2 exactly, it converges.
+TEST(UncertaintySentence, AMonotoneSeriesBelowFirstOrderIsSaidToConvergeSlowly) {
+  const auto study_of = [](const std::vector<double>& dx, const std::vector<double>& values) {
+    const std::string q = "wall_final_displacement_x_m";
+    return nlohmann::json{
+        {"quantities", {q}},
+        {"variants",
+         {{{"name", "baseline"},
+           {"convergence",
+            {{q,
+              {{"discretisation_uncertainty",
+                to_json(discretisation_uncertainty(dx, values))}}}}}}}}};
+  };
+  const std::vector<double> dx = {0.1, 0.05, 0.025};
+  const std::string slow = report::uncertainty_sentence(
+      study_of(dx, {4.666e-3, 4.576e-3, 4.499e-3}), "wall_final_displacement_x_m", false);
+  EXPECT_NE(slow.find("converges slowly: the finer halving moves it 0.86 times as much as the "
+                      "coarser (observed order 0.225, below 1)"),
+            std::string::npos)
+      << slow;
+  EXPECT_EQ(slow.find("converges monotonically"), std::string::npos) << slow;
+  std::vector<double> second_order;
+  for (double h : dx) second_order.push_back(4e-3 + 0.1 * h * h);
+  const std::string fast = report::uncertainty_sentence(study_of(dx, second_order),
+                                                        "wall_final_displacement_x_m", false);
+  EXPECT_NE(fast.find("converges monotonically (observed order 2,"), std::string::npos) << fast;
 }
 
 }  // namespace
