@@ -127,6 +127,8 @@ inline constexpr char kDampingRatio[] = "damping_ratio";
 inline constexpr char kFrequency[] = "frequency";
 }  // namespace damping
 inline constexpr char kRatioTarget[] = "ratio_target";
+// m/s, with advance equilibrium: also held while a free wall moves faster (eq. 15a.5); absent: off
+inline constexpr char kWallSpeedTarget[] = "wall_speed_target";
 inline constexpr char kMassScale[] = "mass_scale";  // β of a quasi-static stage (eq. 15a.4)
 inline constexpr char kEndTime[] = "end_time";  // the series row that closes the stage
 inline constexpr char kEndKineticEnergy[] = "end_kinetic_energy";

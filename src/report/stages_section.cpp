@@ -47,9 +47,13 @@ mstch::node stages_section(const nlohmann::json& summary) {
                                         s.value(st::kUntil, 0.0))));
     rows.push_back(text_row("  its damping", "", damping_text(s.value(st::kDamping, nlohmann::json::object()))));
     if (s.value(st::kAdvance, std::string()) == st::advance::kEquilibrium) {
-      rows.push_back(text_row("  its load advanced", "",
-                              fmt::format("in equilibrium: held while R > {:g} (eq. 15a.3)",
-                                          s.value(st::kRatioTarget, 0.0))));
+      std::string held = fmt::format("in equilibrium: held while R > {:g} (eq. 15a.3)",
+                                     s.value(st::kRatioTarget, 0.0));
+      if (s.contains(st::kWallSpeedTarget)) {
+        held += fmt::format(" or a wall moves faster than {:g} mm/s (eq. 15a.5)",
+                            1e3 * s.value(st::kWallSpeedTarget, 0.0));
+      }
+      rows.push_back(text_row("  its load advanced", "", held));
       add_row(rows, summary, base + st::kHeldTime, "  step time its holds took", "s");
       add_row(rows, summary, base + st::kHoldsLetGo, "  holds let go at hold_limit (whole stage)",
               "-");

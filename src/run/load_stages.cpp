@@ -64,6 +64,7 @@ nlohmann::json quasi_static_stages(const Scene& scene, const LocalDamping& dampi
                         {st::kAdvance, in_equilibrium ? st::advance::kEquilibrium
                                                       : st::advance::kSchedule}};
     if (in_equilibrium) {
+      if (damping.wall_speed_target() > 0.0) s[st::kWallSpeedTarget] = damping.wall_speed_target();
       s[st::kHoldLimit] = damping.hold_limit();
       s[st::kHoldsLetGo] = damping.holds().let_go;
     }

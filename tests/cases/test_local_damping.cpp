@@ -8,6 +8,7 @@
 //     elastic settlement ρ g H²/(2M) at 2 g;
 //   - advanced in equilibrium (eq. 15a.3), a load doubled within 20 ms rises through balanced
 //     states, and ends where the schedule's rate ends it;
+//   - a wall sliding steadily, balanced, holds the load by its speed (eq. 15a.5), not by R;
 //   - mass scaling leaves an equilibrium where it was.
 #include <gtest/gtest.h>
 
@@ -189,6 +190,31 @@ TEST(LocalDamping, AStateThatCannotBalanceIsLetGoOnceAndTheRunGoesOn) {
   EXPECT_NEAR(stage[keys::stage::kHeldTime].get<double>(), 0.05, 1e-4);
   EXPECT_GT(stage[keys::stage::kEndRatio].get<double>(), 0.1);
   EXPECT_NEAR(stage[keys::stage::kEndTime].get<double>(), 1.0, 1e-9);
+}
+
+// A state whose forces balance on average and which still moves: the block sliding down the
+// incline at μ = tan θ keeps its 0.5 m/s (M dv/dt = 0). Its base contact's springs keep R
+// between 0.2 and 0.45 (measured), so the ratio's criterion is set out of the way (target 1):
+// by R alone (eq. 15a.3) its load is never held. With a wall speed target of 0.1 m/s
+// (eq. 15a.5) the first hold begins at once; as nothing slows the block it lasts hold_limit
+// (0.05 s of step time) and is let go, as a state that cannot balance is.
+TEST(LocalDamping, AWallSlidingSteadilyIsHeldByItsSpeedNotByTheRatio) {
+  const std::string stage =
+      "--set local_damping.until=1.0 --set local_damping.advance=equilibrium"
+      " --set local_damping.hold_limit=0.05 --set local_damping.ratio_target=1.0";
+  const auto by_ratio = testing::run_to_summary(kIncline, "incline_balanced_by_ratio", stage);
+  const auto by_speed = testing::run_to_summary(
+      kIncline, "incline_balanced_by_speed", stage + " --set local_damping.wall_speed_target=0.1");
+  const auto& ratio_stage = by_ratio[keys::kStages][0];
+  const auto& speed_stage = by_speed[keys::kStages][0];
+  EXPECT_LT(ratio_stage[keys::stage::kEndRatio].get<double>(), 1.0);
+  EXPECT_EQ(ratio_stage[keys::stage::kHeldTime].get<double>(), 0.0);
+  EXPECT_FALSE(ratio_stage.contains(keys::stage::kWallSpeedTarget));
+  EXPECT_EQ(speed_stage[keys::stage::kWallSpeedTarget].get<double>(), 0.1);
+  EXPECT_EQ(speed_stage[keys::stage::kHoldsLetGo].get<int>(), 1);
+  EXPECT_NEAR(speed_stage[keys::stage::kHeldTime].get<double>(), 0.05, 1e-4);
+  // Held or not, the block keeps its speed: the hold stands the clock still, not the block.
+  EXPECT_NEAR(speed_along_incline(by_speed), 0.5, 0.005);
 }
 
 // Mass scaling (eq. 15a.4): a rigid block released onto an elastic layer

@@ -36,20 +36,21 @@ void LocalDamping::record_hold(const StepContext& ctx) {
 
 bool LocalDamping::holds_time() const {
   return advance_ == LoadAdvance::Equilibrium && rule_.active(holds_.clock) &&
-         last_.ratio > ratio_target_ && holds_.current < hold_limit_ && !holds_.released;
+         !target_.met_by(last_) && holds_.current < hold_limit_ && !holds_.released;
 }
 
 void LocalDamping::save_state(EffectState& out) const {
   out.arrays["holds"] = {holds_.held_time, static_cast<double>(holds_.held_steps),
                          static_cast<double>(holds_.let_go), holds_.current, holds_.clock,
-                         holds_.released ? 1.0 : 0.0, last_.ratio, last_.ratio_max};
+                         holds_.released ? 1.0 : 0.0, last_.ratio, last_.ratio_max,
+                         last_.wall_speed};
 }
 
 void LocalDamping::restore_state(const EffectState& in) {
-  const auto& h = in.get("holds", 8);
+  const auto& h = in.get("holds", 9);
   holds_ = {h[0], static_cast<std::size_t>(h[1]), static_cast<std::size_t>(h[2]), h[3], h[4],
             h[5] != 0.0};
-  last_ = {h[6], h[7]};
+  last_ = {h[6], h[7], h[8]};
 }
 
 void LocalDamping::forces(StepContext& ctx) {
@@ -89,17 +90,25 @@ void LocalDamping::forces(StepContext& ctx) {
     weight += block_weight_[b];
     largest = std::max(largest, block_max_[b]);
   }
+  double wall_speed = 0.0;
   for (const RigidWall* w : walls_) {
     // Held or moved by the user: what holds or moves it takes any imbalance.
-    if (w->body().motion != WallMotion::Free) continue;
-    force += std::hypot(w->body().force.x(), w->body().force.y());
-    weight += w->body().mass * g;
+    const RigidBody& body = w->body();
+    if (body.motion != WallMotion::Free) continue;
+    force += std::hypot(body.force.x(), body.force.y());
+    weight += body.mass * g;
+    // eq. 15a.5: |v_p| ≤ |v| + |ω| r_max for every point p of the body
+    double reach = 0.0;
+    for (const Vec2& vertex : w->outline()) reach = std::max(reach, (vertex - body.position).norm());
+    wall_speed =
+        std::max(wall_speed, body.velocity.norm() + std::abs(body.angular_velocity) * reach);
   }
+  last_.wall_speed = wall_speed;
   // eq. 15a.2; without gravity there is no applied force to measure against.
   last_.ratio = weight > 0.0 ? force / weight : std::nan("");
   last_.ratio_max = g > 0.0 ? largest / g : std::nan("");
   // Let go (eq. 15a.3), the load follows the schedule until the state is balanced again.
-  if (holds_.released && last_.ratio <= ratio_target_) holds_.released = false;
+  if (holds_.released && target_.met_by(last_)) holds_.released = false;
 }
 
 std::vector<SeriesColumn> LocalDamping::series_columns() const {
@@ -126,6 +135,10 @@ void declare(Declarations& d) {
   d.real("ratio_target", "-", "1.0e-3", {0.0, 1.0, true},
          "the unbalanced-force ratio R a stage's end is held to (reported; with advance = "
          "\"equilibrium\" every step's, eq. 15a.3)");
+  d.real("wall_speed_target", "m/s", "0.0", {0.0},
+         "with advance = \"equilibrium\": the load is also held while a free wall's fastest "
+         "point moves faster than this (|v| + |ω| r_max, eq. 15a.5), since a wall sliding "
+         "steadily at its friction limit leaves R near 0 (0: R alone)");
   d.add("advance", ParamType::Choice, "-", "\"schedule\"",
         "how the stage's load advances: schedule (with the run's time) or equilibrium (the time, "
         "and every schedule of load with it, held while R > ratio_target; eq. 15a.3)")
@@ -161,8 +174,10 @@ std::vector<ActiveEffect> build(const BuildContext& ctx, const std::string& reas
   }
   const LoadAdvance advance =
       s.text("advance") == "equilibrium" ? LoadAdvance::Equilibrium : LoadAdvance::Schedule;
-  return one_effect(std::make_unique<LocalDamping>(rule, s.real("ratio_target"), advance,
-                                                   s.real("hold_limit"), gravity, std::move(walls)),
+  const EquilibriumTarget target{.ratio = s.real("ratio_target"),
+                                 .wall_speed = s.real("wall_speed_target")};
+  return one_effect(std::make_unique<LocalDamping>(rule, target, advance, s.real("hold_limit"),
+                                                   gravity, std::move(walls)),
                     reason);
 }
 

@@ -8,7 +8,10 @@
 // force (placement Last), so what it damps is the whole unbalanced force.
 // Advanced in equilibrium (advance = "equilibrium", eq. 15a.3), it holds the run's clock, and
 // with it every schedule of load, for each step after one whose R exceeds the target, so that
-// the load rises only through states within the target of equilibrium; a hold that lasts
+// the load rises only through states within the target of equilibrium. With a wall speed
+// target v_w > 0 it also holds while a free wall's fastest point moves faster than v_w
+// (|v| + |ω| r_max, eq. 15a.5): a wall sliding steadily at its base's friction limit is balanced
+// (R ≈ 0) and local damping, which takes a share of the force, never stops it. A hold that lasts
 // `hold_limit` of step time is let go, and counted, and the load then follows the schedule
 // until R is back within the target.
 // With mass scaling (mass_scale = β > 1, eq. 15a.4) the inertia of the soil and of every free
@@ -44,8 +47,18 @@ struct HoldRecord {
 };
 
 struct UnbalancedForce {
-  double ratio = 0.0;      // R, eq. 15a.2
-  double ratio_max = 0.0;  // R_max
+  double ratio = 0.0;       // R, eq. 15a.2
+  double ratio_max = 0.0;   // R_max
+  double wall_speed = 0.0;  // the fastest free wall's |v| + |ω| r_max, m/s (eq. 15a.5)
+};
+
+// The criterion of a stage advanced in equilibrium (eq. 15a.3, 15a.5).
+struct EquilibriumTarget {
+  double ratio = 1e-3;       // R at most
+  double wall_speed = 0.0;   // m/s at most; 0: R alone
+  bool met_by(const UnbalancedForce& state) const {
+    return !(state.ratio > ratio) && !(wall_speed > 0.0 && state.wall_speed > wall_speed);
+  }
 };
 
 class LocalDamping final : public Effect,
@@ -54,9 +67,10 @@ class LocalDamping final : public Effect,
                            public ScalesInertia,
                            public CarriesState {
  public:
-  LocalDamping(LocalDampingRule rule, double ratio_target, LoadAdvance advance, double hold_limit,
-               std::optional<GravitySchedule> gravity, std::vector<const RigidWall*> walls)
-      : rule_(rule), ratio_target_(ratio_target), advance_(advance), hold_limit_(hold_limit),
+  LocalDamping(LocalDampingRule rule, EquilibriumTarget target, LoadAdvance advance,
+               double hold_limit, std::optional<GravitySchedule> gravity,
+               std::vector<const RigidWall*> walls)
+      : rule_(rule), target_(target), advance_(advance), hold_limit_(hold_limit),
         gravity_(std::move(gravity)), walls_(std::move(walls)) {}
   std::string_view name() const override { return "local_damping"; }
   Capabilities capabilities() const override { return {.phases = {Phase::Forces}}; }
@@ -70,7 +84,8 @@ class LocalDamping final : public Effect,
   void restore_state(const EffectState& in) override;
 
   const LocalDampingRule& rule() const { return rule_; }
-  double ratio_target() const { return ratio_target_; }
+  double ratio_target() const { return target_.ratio; }
+  double wall_speed_target() const { return target_.wall_speed; }
   LoadAdvance advance() const { return advance_; }
   double hold_limit() const { return hold_limit_; }
   const HoldRecord& holds() const { return holds_; }
@@ -80,7 +95,7 @@ class LocalDamping final : public Effect,
   void record_hold(const StepContext& ctx);
 
   LocalDampingRule rule_;
-  double ratio_target_;
+  EquilibriumTarget target_;
   LoadAdvance advance_;
   double hold_limit_;
   HoldRecord holds_;
