@@ -28,7 +28,8 @@ namespace variant {
 inline constexpr char kName[] = "name";  // kBaseline, or the --vary setting "key=value"
 inline constexpr char kBaseline[] = "baseline";
 inline constexpr char kOverrides[] = "overrides";  // its --set key=value beyond the study's
-inline constexpr char kRuns[] = "runs";            // one object a spacing, in kRefine's order:
+// One object a spacing, in kRefine's order, then (the baseline's) the runs carried in:
+inline constexpr char kRuns[] = "runs";
 namespace run {
 inline constexpr char kDx[] = "dx";                // m
 inline constexpr char kFolder[] = "run_folder";    // relative to study.json
