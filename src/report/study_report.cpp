@@ -37,18 +37,6 @@ std::string dominant(const json& study, const std::string& u_key, const std::str
   return *u > *s ? "discretisation" : "seeds";
 }
 
-// The baseline's runs carried in with --reference-run.
-std::size_t carried_in_runs(const json& study) {
-  std::size_t n = 0;
-  for (const auto& variant : study.value(keys::kVariants, json::array())) {
-    if (variant.value(variant_keys::kName, std::string()) != variant_keys::kBaseline) continue;
-    for (const auto& run : variant.value(variant_keys::kRuns, json::array())) {
-      n += run.contains(run_keys::kReference) ? 1 : 0;
-    }
-  }
-  return n;
-}
-
 // The first table: a row a study quantity.
 mstch::node headline(const json& study) {
   HeadlineTable t({{"quantity", "quantity"},
@@ -205,7 +193,7 @@ fs::path write_study_report(const fs::path& folder) {
   }
   const auto refine = study.value("refine", std::vector<double>());
   std::string kind = fmt::format("{} resolution{}", refine.size(), refine.size() == 1 ? "" : "s");
-  if (const std::size_t carried = carried_in_runs(study); carried > 0) {
+  if (const std::size_t carried = carried_in_runs(study).size(); carried > 0) {
     kind += fmt::format(" run here and {} carried in", carried);
   }
   if (const std::string where = ensemble_measured_at(study); !where.empty()) {

@@ -81,32 +81,36 @@ std::string reference_run_note(const json& run) {
   namespace ref = run_keys::reference;
   const json* from = find_path(run, run_keys::kReference);
   if (from == nullptr || !from->is_object()) return "";
-  std::string note = fmt::format(" (carried in, not run by this study: build {}, {})",
-                                 from->value(ref::kBuild, std::string("unknown")),
-                                 from->value(ref::kDate, std::string("undated")));
-  if (!from->value(ref::kSceneMatches, false)) {
-    note.pop_back();
-    note += "; not counted: its scene differs at " +
-            from->value(ref::kFirstDifference, std::string()) + ")";
-  }
-  return note;
+  const std::string not_counted =
+      from->value(ref::kSceneMatches, false)
+          ? ""
+          : "; not counted: its scene differs at " +
+                from->value(ref::kFirstDifference, std::string());
+  return fmt::format(" (carried in, not run by this study: build {}, {}{})",
+                     from->value(ref::kBuild, std::string("unknown")),
+                     from->value(ref::kDate, std::string("undated")), not_counted);
 }
 
-std::string reference_runs_sentence(const json& study) {
-  std::vector<std::string> runs;
+std::vector<json> carried_in_runs(const json& study) {
+  std::vector<json> runs;
   for (const auto& variant : study.value(keys::kVariants, json::array())) {
     if (variant.value(variant_keys::kName, std::string()) != variant_keys::kBaseline) continue;
     for (const auto& run : variant.value(variant_keys::kRuns, json::array())) {
-      const std::string note = reference_run_note(run);
-      if (note.empty()) continue;
-      runs.push_back(fmt::format("dx = {} mm{}",
-                                 format_significant(run.value(run_keys::kDx, 0.0) * 1e3, 4),
-                                 note));
+      if (run.contains(run_keys::kReference)) runs.push_back(run);
     }
   }
+  return runs;
+}
+
+std::string reference_runs_sentence(const json& study) {
+  const std::vector<json> runs = carried_in_runs(study);
   if (runs.empty()) return "";
   std::string text = runs.size() == 1 ? "The run at " : "The runs at ";
-  for (std::size_t k = 0; k < runs.size(); ++k) text += (k ? "; " : "") + runs[k];
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    text += fmt::format("{}dx = {} mm{}", k ? "; " : "",
+                        format_significant(runs[k].value(run_keys::kDx, 0.0) * 1e3, 4),
+                        reference_run_note(runs[k]));
+  }
   return text + (runs.size() == 1 ? " was" : " were") +
          " carried into the refinement from a finished run (sphwall study --reference-run): "
          "where its scene is this study's at its dx it counts as if this study had run it, with "

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sphwall::report {
 
@@ -34,6 +35,9 @@ std::optional<std::string> quantity_fit_path(const nlohmann::json& study,
 // words after its dx: " (carried in, not run by this study: build B, date D)", with "; not
 // counted: its scene differs at ..." where it does not count; empty for the study's own runs.
 std::string reference_run_note(const nlohmann::json& run);
+
+// The baseline's runs carried in with --reference-run, in study.json's order.
+std::vector<nlohmann::json> carried_in_runs(const nlohmann::json& study);
 
 // A sentence naming every carried-in run of the baseline's refinement and the build that ran
 // it, for the reports that show the band it enters; empty when the study carried none in.

@@ -41,16 +41,6 @@ nlohmann::json contact_entry(double time, contract::WallContactState state) {
           {contact::kCode, static_cast<int>(state)}};
 }
 
-// The largest distance from the wall's centre of mass to a vertex of its polygon, m: how far
-// its fastest point can lie from it (rest_time's |v| + |ω| r_max).
-double reach_of(const RigidWall& wall) {
-  double reach = 0.0;
-  for (const Vec2& vertex : wall.outline()) {
-    reach = std::max(reach, (vertex - wall.body().position).norm());
-  }
-  return reach;
-}
-
 // The contact state, lowest point, overturning and rest of `wall` from its series columns
 // (run/wall_contact_history), added to its summary object `out`. Without the lowest_y or
 // contact_state column (a wall that does not write them) their keys are left out.
@@ -81,7 +71,7 @@ void add_contact(const RigidWall& wall, const TimeSeries& series, nlohmann::json
     out[w::kOverturnedTime] = *overturned;
   }
   if (const auto rest = rest_time(t, series.column(columns.vx), series.column(columns.vy),
-                                  series.column(columns.omega), reach_of(wall))) {
+                                  series.column(columns.omega), wall.reach())) {
     out[w::kRestTime] = *rest;
   }
 }

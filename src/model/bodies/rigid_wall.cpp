@@ -114,6 +114,12 @@ std::vector<Vec2> RigidWall::outline() const {
   return out;
 }
 
+double RigidWall::reach() const {
+  double reach = 0.0;
+  for (const Vec2& v : body_polygon_) reach = std::max(reach, v.norm());  // body frame: CM at 0
+  return reach;
+}
+
 void RigidWall::place_dummies(ParticleSet& p) const {
   const Mat2 r = body_.rotation();
   const std::size_t soil = p.soil_count();

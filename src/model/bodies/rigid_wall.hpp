@@ -88,6 +88,9 @@ class RigidWall final : public Effect,
   std::size_t index() const { return index_; }
   WallSnapshot snapshot() const;
   std::vector<Vec2> outline() const;  // world polygon now
+  // The largest distance from the centre of mass to a vertex, m: every point of the body moves
+  // at most |v| + |ω| reach() (v_p = v + ω × r).
+  double reach() const;
   // The last contact with the fixed boundaries: its force on the wall (they take −it).
   const OutlineContactResult& contact() const { return contact_result_; }
   // The force the fixed boundaries exert on the wall: the contact's, or while the wall is

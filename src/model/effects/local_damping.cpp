@@ -98,10 +98,8 @@ void LocalDamping::forces(StepContext& ctx) {
     force += std::hypot(body.force.x(), body.force.y());
     weight += body.mass * g;
     // eq. 15a.5: |v_p| ≤ |v| + |ω| r_max for every point p of the body
-    double reach = 0.0;
-    for (const Vec2& vertex : w->outline()) reach = std::max(reach, (vertex - body.position).norm());
     wall_speed =
-        std::max(wall_speed, body.velocity.norm() + std::abs(body.angular_velocity) * reach);
+        std::max(wall_speed, body.velocity.norm() + std::abs(body.angular_velocity) * w->reach());
   }
   last_.wall_speed = wall_speed;
   // eq. 15a.2; without gravity there is no applied force to measure against.
